@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(yagi VERSION 0.1.0 DESCRIPTION "YAGI language toolchain" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(YAGI_WERROR "Treat compiler warnings as errors" ON)
+option(YAGI_GRAMMAR_TESTS "Run the tree-sitter CLI corpus/highlight tests and the parser-is-current check from CTest" ON)
+option(YAGI_BENCHMARKS "Build the benchmarks under bench/" ON)
+
+# Warnings for our own C++ code (the generated parser is C and gets its own, milder set).
+add_library(yagi_warnings INTERFACE)
+target_compile_options(yagi_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${YAGI_WERROR}>:-Werror>)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TREE_SITTER REQUIRED IMPORTED_TARGET tree-sitter)
+find_package(doctest REQUIRED)
+
+enable_testing()
+include(doctest)
+
+add_subdirectory(tree-sitter-yagi)
+add_subdirectory(interpreter)
+add_subdirectory(tests)
+if(YAGI_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
