@@ -59,7 +59,14 @@ fetch() {
 }
 
 if [ ! -x "$cli" ] || [ ! -e "$loader" ]; then
-  fetch
+  # Several test processes may start at once on a fresh machine: fetch only once.
+  mkdir -p "$cache"
+  exec 9>"$cache/fetch.lock"
+  flock 9
+  if [ ! -x "$cli" ] || [ ! -e "$loader" ]; then
+    fetch
+  fi
+  flock -u 9
 fi
 
 # A private, empty CLI configuration: we only ever run the grammar in the current folder.

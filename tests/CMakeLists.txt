@@ -1,6 +1,7 @@
 add_executable(yagi_unit_tests
   unit/main.cpp
   unit/samples_parse_test.cpp
+  unit/corpus_runtime_test.cpp
 )
 target_link_libraries(yagi_unit_tests PRIVATE yagi_core doctest::doctest yagi_warnings)
 target_compile_definitions(yagi_unit_tests PRIVATE YAGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
