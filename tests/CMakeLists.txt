@@ -1,8 +1,5 @@
-add_executable(yagi_unit_tests
-  unit/main.cpp
-  unit/samples_parse_test.cpp
-  unit/corpus_runtime_test.cpp
-)
+file(GLOB YAGI_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
+add_executable(yagi_unit_tests ${YAGI_UNIT_TEST_SOURCES})
 target_link_libraries(yagi_unit_tests PRIVATE yagi_core doctest::doctest yagi_warnings)
 target_compile_definitions(yagi_unit_tests PRIVATE YAGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(yagi_unit_tests)
