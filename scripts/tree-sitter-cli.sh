@@ -69,13 +69,13 @@ if [ ! -x "$cli" ] || [ ! -e "$loader" ]; then
   flock -u 9
 fi
 
-# A private, empty CLI configuration: we only ever run the grammar in the current folder.
+# A private CLI configuration whose only parser directory is this repository, so `highlight`
+# and `tags` find tree-sitter-yagi. Written on every run: the checkout may have moved.
 export TREE_SITTER_DIR="$cache/config"
-if [ ! -f "$TREE_SITTER_DIR/config.json" ]; then
-  mkdir -p "$TREE_SITTER_DIR"
-  mkdir -p "$cache/no-parsers"
-  printf '{"parser-directories": ["%s"]}\n' "$cache/no-parsers" >"$TREE_SITTER_DIR/config.json"
-fi
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+mkdir -p "$TREE_SITTER_DIR"
+printf '{"parser-directories": ["%s"]}\n' "$repo" >"$TREE_SITTER_DIR/config.json.$$"
+mv "$TREE_SITTER_DIR/config.json.$$" "$TREE_SITTER_DIR/config.json"
 
 libs="$root/usr/lib/x86_64-linux-gnu:$root/lib/x86_64-linux-gnu"
 exec "$loader" --library-path "$libs" "$cli" "$@"
