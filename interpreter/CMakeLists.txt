@@ -1,14 +1,23 @@
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
 
-# The core library every tool shares: everything under src/ except the command line.
+# The core library every tool shares: syntax, AST, includes, semantic model, diagnostics.
 file(GLOB_RECURSE YAGI_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER YAGI_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER YAGI_CORE_SOURCES EXCLUDE REGEX "/src/(cli|runtime)/")
 add_library(yagi_core STATIC ${YAGI_CORE_SOURCES})
 target_include_directories(yagi_core PUBLIC include)
 target_link_libraries(yagi_core PUBLIC tree_sitter_yagi PRIVATE yagi_warnings)
 
+# Execution: state, SQLite store, online interpreter, search, system interfaces.
+file(GLOB_RECURSE YAGI_RUNTIME_SOURCES CONFIGURE_DEPENDS src/runtime/*.cpp)
+add_library(yagi_runtime STATIC ${YAGI_RUNTIME_SOURCES})
+target_link_libraries(yagi_runtime PUBLIC yagi_core PRIVATE SQLite::SQLite3
+  nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS} yagi_warnings)
+
 file(GLOB YAGI_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(yagi ${YAGI_CLI_SOURCES})
-target_link_libraries(yagi PRIVATE yagi_core Boost::program_options nlohmann_json::nlohmann_json
-  yagi_warnings)
+target_link_libraries(yagi PRIVATE yagi_runtime yagi_core Boost::program_options
+  nlohmann_json::nlohmann_json yagi_warnings)
+add_subdirectory(plugins/example)

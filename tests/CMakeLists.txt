@@ -4,10 +4,35 @@ target_link_libraries(yagi_unit_tests PRIVATE yagi_core doctest::doctest yagi_wa
 target_compile_definitions(yagi_unit_tests PRIVATE YAGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(yagi_unit_tests)
 
+# Interpreter tests: their own executable, so runtime work never blocks the core's tests.
+file(GLOB YAGI_RUNTIME_TEST_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
+if(YAGI_RUNTIME_TEST_SOURCES)
+  add_executable(yagi_runtime_tests unit/main.cpp ${YAGI_RUNTIME_TEST_SOURCES})
+  target_link_libraries(yagi_runtime_tests PRIVATE yagi_runtime yagi_core doctest::doctest
+    yagi_warnings)
+  target_compile_definitions(yagi_runtime_tests PRIVATE YAGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  doctest_discover_tests(yagi_runtime_tests TEST_PREFIX "runtime.")
+endif()
+
 if(YAGI_GRAMMAR_TESTS)
   add_test(NAME grammar.corpus_and_highlight
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/tree-sitter-cli.sh test
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tree-sitter-yagi)
   add_test(NAME grammar.parser_is_current
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-parser-current.sh)
+endif()
+
+add_test(NAME cli.check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_test.sh
+  $<TARGET_FILE:yagi> ${PROJECT_SOURCE_DIR})
+
+# System-interface backend and store tests: the private backend headers, the SQLite C API (the
+# store tests inspect the file the way a user would), and the example plug-in built first so
+# the plug-in test can load it.
+if(TARGET yagi_runtime_tests)
+  find_package(SQLite3 REQUIRED)
+  target_include_directories(yagi_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/interpreter/src)
+  target_link_libraries(yagi_runtime_tests PRIVATE SQLite::SQLite3)
+  target_compile_definitions(yagi_runtime_tests PRIVATE
+    YAGI_EXAMPLE_PLUGIN="$<TARGET_FILE:yagi_example_plugin>")
+  add_dependencies(yagi_runtime_tests yagi_example_plugin)
 endif()

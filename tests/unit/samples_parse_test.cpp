@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "yagi/syntax/syntax_diagnostics.hpp"
 #include "yagi/syntax/syntax_tree.hpp"
 
 namespace fs = std::filesystem;
@@ -51,12 +52,20 @@ TEST_CASE("every sample parses without ERROR or MISSING nodes") {
                                << ts_node_type(error));
     }
     CHECK_FALSE(tree.has_errors());
+    // Also what tree-sitter does not count as an error: unclosed constructs, unterminated
+    // strings and comments.
+    yagi::SourceManager sources;
+    const auto id = sources.add(file.string(), std::string(tree.text()));
+    yagi::DiagnosticList diagnostics;
+    yagi::syntax::syntax_diagnostics(tree, sources.file(id), diagnostics);
+    for (const auto& d : diagnostics.all()) FAIL_CHECK(file.string() << ": " << d.message);
   }
 }
 
-TEST_CASE("a syntax error is found where it is") {
-  const auto tree = yagi::syntax::SyntaxTree::parse("fluent f[String];\nwhile true do f; \n");
+TEST_CASE("ERROR and MISSING nodes are found where they are") {
+  const auto tree = yagi::syntax::SyntaxTree::parse("fluent f[String];\nf += {\"a\"} );\n");
   const auto errors = yagi::syntax::error_nodes(tree.root());
-  REQUIRE_FALSE(errors.empty());
+  REQUIRE(errors.size() == 1);
+  CHECK(ts_node_start_point(errors[0]).row == 1);
   CHECK(tree.has_errors());
 }

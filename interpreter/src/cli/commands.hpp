@@ -9,5 +9,6 @@ namespace yagi::cli {
 enum ExitCode : int { kOk = 0, kFindings = 1, kUsageOrIo = 2 };
 
 int run_parse(const std::vector<std::string>& args);
+int run_check(const std::vector<std::string>& args);
 
 }  // namespace yagi::cli

@@ -13,6 +13,7 @@ void print_usage(std::ostream& out) {
   out << "usage: yagi <command> [options] FILE...\n"
          "\n"
          "commands:\n"
+         "  check   report syntax and semantic errors of each program; exit 1 on errors\n"
          "  parse   print the concrete syntax tree of each file; exit 1 on syntax errors\n"
          "\n"
          "Run 'yagi <command> --help' for the options of a command.\n";
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   std::vector<std::string> args(argv + 2, argv + argc);
   try {
+    if (command == "check") {
+      return yagi::cli::run_check(args);
+    }
     if (command == "parse") {
       return yagi::cli::run_parse(args);
     }

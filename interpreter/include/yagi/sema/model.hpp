@@ -78,6 +78,7 @@ class SemanticModel {
     SymbolId symbol;
   };
   std::unordered_map<ast::NodeId, Occurrence> occurrences_;
+  std::vector<std::vector<ast::NodeId>> by_symbol_;  // occurrences per symbol
 };
 
 /// Resolves every name of `program` and runs the checks of spec sections 2-8, appending
