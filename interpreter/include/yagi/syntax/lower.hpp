@@ -21,7 +21,8 @@ class NodeIdAllocator {
 /// Lowers every top-level item of `tree` (the text of file `file`). Never fails: regions with
 /// syntax errors (ERROR nodes, missing children) lower to what can be recovered, or are
 /// skipped; syntax errors themselves are reported by syntax_diagnostics(). Lowering reports
-/// only what it alone can see: malformed `...` ranges (E060).
+/// only what it alone can see: malformed `...` ranges (E060), and nesting deeper than 1000
+/// levels (E001), which is cut off so that no input can overflow the stack.
 ast::File lower(const SyntaxTree& tree, FileId file, NodeIdAllocator& ids,
                 DiagnosticList& diagnostics);
 
