@@ -80,8 +80,8 @@ std::multiset<Finding> findings(const Checked& checked) {
 std::string describe(const std::multiset<Finding>& set) {
   std::string out;
   for (const auto& [file, line, code] : set) {
-    out += "  " + fs::path(file).filename().string() + ":" + std::to_string(line) + " " + code +
-           "\n";
+    out +=
+        "  " + fs::path(file).filename().string() + ":" + std::to_string(line) + " " + code + "\n";
   }
   return out.empty() ? "  (none)\n" : out;
 }
@@ -129,8 +129,10 @@ TEST_CASE("every fixture produces exactly its expected diagnostics") {
     }
     for (const auto& finding : expected) covered.insert(std::get<2>(finding));
     const auto actual = findings(checked);
-    INFO("expected:\n" << describe(expected) << "actual:\n" << describe(actual)
-                       << "messages:\n" << messages(checked));
+    INFO("expected:\n"
+         << describe(expected) << "actual:\n"
+         << describe(actual) << "messages:\n"
+         << messages(checked));
     CHECK(actual == expected);
   }
   for (const yagi::CodeInfo& info : yagi::all_codes()) {

@@ -35,7 +35,8 @@ std::string slurp(const fs::path& path) {
 }
 
 bool is_rule(const std::string& line, char ch) {
-  return line.size() >= 3 && std::all_of(line.begin(), line.end(), [ch](char c) { return c == ch; });
+  return line.size() >= 3 &&
+         std::all_of(line.begin(), line.end(), [ch](char c) { return c == ch; });
 }
 
 // The corpus format: a `===` rule, the test name (and attribute lines), a `===` rule, the

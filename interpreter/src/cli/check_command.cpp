@@ -7,46 +7,13 @@
 #include <tuple>
 
 #include "commands.hpp"
+#include "diagnostic_output.hpp"
 #include "yagi/frontend/program.hpp"
 #include "yagi/sema/model.hpp"
 
 namespace po = boost::program_options;
 
 namespace yagi::cli {
-
-namespace {
-
-struct Printed {
-  std::string file;
-  Position start;
-  Position end;
-  const Diagnostic* diagnostic;
-};
-
-std::vector<Printed> locate(const frontend::Program& program, const DiagnosticList& list) {
-  std::vector<Printed> out;
-  for (const Diagnostic& d : list.all()) {
-    if (!d.range.valid()) continue;
-    out.push_back({program.sources.file(d.range.file).path, program.sources.start_of(d.range),
-                   program.sources.end_of(d.range), &d});
-  }
-  return out;
-}
-
-void print_text(const Printed& p) {
-  std::cout << p.file << ":" << p.start.line << ":" << p.start.column << ": "
-            << severity_name(p.diagnostic->severity) << ": " << p.diagnostic->message << " ["
-            << p.diagnostic->code << "]\n";
-}
-
-nlohmann::json to_json(const Printed& p) {
-  return {{"file", p.file},         {"line", p.start.line},
-          {"column", p.start.column}, {"endLine", p.end.line},
-          {"endColumn", p.end.column}, {"severity", severity_name(p.diagnostic->severity)},
-          {"code", p.diagnostic->code}, {"message", p.diagnostic->message}};
-}
-
-}  // namespace
 
 int run_check(const std::vector<std::string>& args) {
   po::options_description options("yagi check [options] FILE...");
@@ -99,7 +66,7 @@ int run_check(const std::vector<std::string>& args) {
     diagnostics.sort();
     std::unordered_map<std::string, size_t> per_file;
     size_t suppressed = 0;
-    for (const Printed& p : locate(program, diagnostics)) {
+    for (const LocatedDiagnostic& p : locate(program.sources, diagnostics)) {
       const Diagnostic& d = *p.diagnostic;
       if (!seen.emplace(p.file, d.range.bytes.begin, d.range.bytes.end, d.code, d.message).second) {
         continue;
@@ -112,7 +79,7 @@ int run_check(const std::vector<std::string>& args) {
       if (format == "json") {
         json.push_back(to_json(p));
       } else {
-        print_text(p);
+        print_text(std::cout, p);
       }
     }
     if (suppressed != 0) {

@@ -14,6 +14,7 @@ void print_usage(std::ostream& out) {
          "\n"
          "commands:\n"
          "  check   report syntax and semantic errors of each program; exit 1 on errors\n"
+         "  run     check a program, then execute it against a system interface\n"
          "  parse   print the concrete syntax tree of each file; exit 1 on syntax errors\n"
          "\n"
          "Run 'yagi <command> --help' for the options of a command.\n";
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
   try {
     if (command == "check") {
       return yagi::cli::run_check(args);
+    }
+    if (command == "run") {
+      return yagi::cli::run_run(args);
     }
     if (command == "parse") {
       return yagi::cli::run_parse(args);

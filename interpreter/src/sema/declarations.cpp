@@ -11,12 +11,39 @@ namespace yagi::sema {
 namespace {
 
 // Spec 1. `for` (as in `end for`) is not reserved there, so it is not reserved here.
-constexpr std::string_view kKeywords[] = {
-    "fluent", "fact",    "String", "action", "external", "precondition", "effect",
-    "signal", "end",     "proc",   "exogenous-event",    "sense",        "if",
-    "then",   "else",    "while",  "do",     "foreach",  "in",           "pick",
-    "from",   "such",    "choose", "or",     "search",   "test",         "not",
-    "exists", "all",     "implies", "and",   "true",     "false"};
+constexpr std::string_view kKeywords[] = {"fluent",
+                                          "fact",
+                                          "String",
+                                          "action",
+                                          "external",
+                                          "precondition",
+                                          "effect",
+                                          "signal",
+                                          "end",
+                                          "proc",
+                                          "exogenous-event",
+                                          "sense",
+                                          "if",
+                                          "then",
+                                          "else",
+                                          "while",
+                                          "do",
+                                          "foreach",
+                                          "in",
+                                          "pick",
+                                          "from",
+                                          "such",
+                                          "choose",
+                                          "or",
+                                          "search",
+                                          "test",
+                                          "not",
+                                          "exists",
+                                          "all",
+                                          "implies",
+                                          "and",
+                                          "true",
+                                          "false"};
 
 class DeclarationCollector {
  public:
@@ -109,8 +136,9 @@ class DeclarationCollector {
       for (const ast::Variable& v : *list) {
         if (!seen.insert(v.name).second) {
           a_.report(Code::kDuplicateParameter, v.range,
-                    quoted("$" + v.name) + " is listed twice; each parameter and external "
-                                           "variable needs its own name");
+                    quoted("$" + v.name) +
+                        " is listed twice; each parameter and external "
+                        "variable needs its own name");
         }
       }
     }

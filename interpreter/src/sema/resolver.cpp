@@ -258,11 +258,10 @@ class Resolver {
     note_occurrence(s.name, decl, decl_range);
     const size_t expected = action ? action->parameters.size() : procedure->parameters.size();
     if (s.arguments.size() != expected) {
-      Diagnostic& d = a_.report(
-          Code::kWrongArgumentCount, s.name.range,
-          quoted(s.name.text) + " takes " + std::to_string(expected) + " argument" +
-              (expected == 1 ? "" : "s") + " but is called with " +
-              std::to_string(s.arguments.size()));
+      Diagnostic& d = a_.report(Code::kWrongArgumentCount, s.name.range,
+                                quoted(s.name.text) + " takes " + std::to_string(expected) +
+                                    " argument" + (expected == 1 ? "" : "s") +
+                                    " but is called with " + std::to_string(s.arguments.size()));
       d.related.push_back({decl_range, "declared here"});
     }
   }
@@ -283,8 +282,7 @@ class Resolver {
 
   /// Arity of every tuple that flows into `target`, and (for tuples that are added) the
   /// domains of their constant elements and of `_` expansions.
-  void check_assigned_tuples(const ast::SetExpr& set, const ast::RelationDecl& target,
-                             bool added) {
+  void check_assigned_tuples(const ast::SetExpr& set, const ast::RelationDecl& target, bool added) {
     using K = ast::SetExpr::Kind;
     switch (set.kind) {
       case K::kRelation: {
@@ -292,9 +290,8 @@ class Resolver {
         if (other != nullptr && other->columns.size() != target.columns.size()) {
           a_.report(Code::kTupleArity, set.range,
                     quoted(other->name.text) + " has arity " +
-                        std::to_string(other->columns.size()) + " but " +
-                        quoted(target.name.text) + " has arity " +
-                        std::to_string(target.columns.size()));
+                        std::to_string(other->columns.size()) + " but " + quoted(target.name.text) +
+                        " has arity " + std::to_string(target.columns.size()));
         }
         break;
       }
@@ -327,22 +324,22 @@ class Resolver {
                       ", but that column's domain is `String` (unbounded)");
       } else if (added && atom.kind == ast::Atom::Kind::kString &&
                  !domain_contains(domain, atom.text)) {
-        Diagnostic& d = a_.report(
-            Code::kDomainViolation, atom.range,
-            "\"" + atom.text + "\" is not in the domain of column " + std::to_string(column + 1) +
-                " of " + quoted(target.name.text) + " " + column_domain_text(domain) +
-                "; the assignment would fail with a domain error");
+        Diagnostic& d = a_.report(Code::kDomainViolation, atom.range,
+                                  "\"" + atom.text + "\" is not in the domain of column " +
+                                      std::to_string(column + 1) + " of " +
+                                      quoted(target.name.text) + " " + column_domain_text(domain) +
+                                      "; the assignment would fail with a domain error");
         d.related.push_back({domain.range, "domain declared here"});
       }
     }
   }
 
   void report_arity(const ast::Tuple& tuple, const ast::RelationDecl& relation) {
-    Diagnostic& d = a_.report(
-        Code::kTupleArity, tuple.range,
-        "tuple has " + std::to_string(tuple.elements.size()) + " element" +
-            (tuple.elements.size() == 1 ? "" : "s") + " but " + quoted(relation.name.text) +
-            " has arity " + std::to_string(relation.columns.size()));
+    Diagnostic& d = a_.report(Code::kTupleArity, tuple.range,
+                              "tuple has " + std::to_string(tuple.elements.size()) + " element" +
+                                  (tuple.elements.size() == 1 ? "" : "s") + " but " +
+                                  quoted(relation.name.text) + " has arity " +
+                                  std::to_string(relation.columns.size()));
     d.related.push_back({relation.name.range, "declared here"});
   }
 
@@ -532,8 +529,8 @@ class Resolver {
     // At top level a global exists once its first assignment has run.
     const SourceRange& first = first_global_assignment_.at(name);
     const bool earlier_item = global->second.item < item_;
-    const bool earlier_in_item = global->second.item == item_ && first.file == at.file &&
-                                 first.bytes.begin < at.bytes.begin;
+    const bool earlier_in_item =
+        global->second.item == item_ && first.file == at.file && first.bytes.begin < at.bytes.begin;
     if (earlier_item || earlier_in_item) return global->second.symbol;
     return std::nullopt;
   }
@@ -557,8 +554,9 @@ class Resolver {
       message = quoted("$" + name) + " is read before its first assignment at " +
                 a_.where(first_global_assignment_.at(name));
     } else if (frame_ != nullptr) {
-      message += ": it is not a parameter, not bound by a pattern, not assigned in this body "
-                 "and not a global";
+      message +=
+          ": it is not a parameter, not bound by a pattern, not assigned in this body "
+          "and not a global";
     }
     a_.report(Code::kUnboundVariable, range, message);
   }

@@ -34,7 +34,7 @@ struct TraceEntry {
   uint64_t step = 0;
   std::string action;
   std::vector<Value> arguments;
-  std::optional<std::string> signal;           // absent for an action without `signal:`
+  std::optional<std::string> signal;            // absent for an action without `signal:`
   std::map<std::string, std::string> bindings;  // a setting action's external variables
 };
 
@@ -48,11 +48,11 @@ struct SearchProgress {
 struct RunOptions {
   uint64_t seed = 0;
   ChoiceMode choice = ChoiceMode::kRandom;
-  uint64_t max_steps = 0;              // online transition steps; 0 = unlimited
+  uint64_t max_steps = 0;                // online transition steps; 0 = unlimited
   uint64_t search_max_states = 1000000;  // states expanded by one search
-  double timeout_seconds = 0;          // whole run; 0 = none
-  std::ostream* output = nullptr;      // where `F;` prints; nullptr = nowhere
-  SqliteStore* store = nullptr;        // store of record; nullptr = in memory only
+  double timeout_seconds = 0;            // whole run; 0 = none
+  std::ostream* output = nullptr;        // where `F;` prints; nullptr = nowhere
+  SqliteStore* store = nullptr;          // store of record; nullptr = in memory only
   std::function<void(const TraceEntry&)> trace;
   std::function<void(const SearchProgress&)> progress;
   const std::atomic<bool>* cancel = nullptr;  // polled at every step and search expansion
@@ -69,8 +69,8 @@ struct StackFrame {
 
 /// Why and where a run failed (spec 8.4: location and call stack).
 struct Failure {
-  std::string message;  // "precondition of never() is false"
-  SourceRange range;    // the failing statement or expression
+  std::string message;            // "precondition of never() is false"
+  SourceRange range;              // the failing statement or expression
   std::vector<StackFrame> stack;  // innermost first
 };
 

@@ -67,7 +67,7 @@ std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec);
 /// (and may write `error`, up to `error_size` bytes) when it cannot start.
 extern "C" {
 using yagi_create_system_interface_fn = yagi::runtime::SystemInterface* (*)(const char* config,
-                                                                           char* error,
-                                                                           unsigned error_size);
+                                                                            char* error,
+                                                                            unsigned error_size);
 }
 #define YAGI_SYSTEM_INTERFACE_FACTORY "yagi_create_system_interface"

@@ -34,9 +34,9 @@ bool is_variable_kind(SymbolKind kind);
 
 struct Symbol {
   SymbolKind kind;
-  std::string name;             // without `$` for variables
-  ast::NodeId declaration;      // the declaring node (declaration, or first binding occurrence)
-  SourceRange range;            // the declaring name's range
+  std::string name;         // without `$` for variables
+  ast::NodeId declaration;  // the declaring node (declaration, or first binding occurrence)
+  SourceRange range;        // the declaring name's range
   ast::NodeId scope_owner = ast::kNoNode;  // for variables: the declaration or statement owning it
 };
 

@@ -1,0 +1,32 @@
+#include "diagnostic_output.hpp"
+
+namespace yagi::cli {
+
+std::vector<LocatedDiagnostic> locate(const SourceManager& sources, const DiagnosticList& list) {
+  std::vector<LocatedDiagnostic> out;
+  for (const Diagnostic& d : list.all()) {
+    if (!d.range.valid()) continue;
+    out.push_back(
+        {sources.file(d.range.file).path, sources.start_of(d.range), sources.end_of(d.range), &d});
+  }
+  return out;
+}
+
+void print_text(std::ostream& out, const LocatedDiagnostic& d) {
+  out << d.file << ":" << d.start.line << ":" << d.start.column << ": "
+      << severity_name(d.diagnostic->severity) << ": " << d.diagnostic->message << " ["
+      << d.diagnostic->code << "]\n";
+}
+
+nlohmann::json to_json(const LocatedDiagnostic& d) {
+  return {{"file", d.file},
+          {"line", d.start.line},
+          {"column", d.start.column},
+          {"endLine", d.end.line},
+          {"endColumn", d.end.column},
+          {"severity", severity_name(d.diagnostic->severity)},
+          {"code", d.diagnostic->code},
+          {"message", d.diagnostic->message}};
+}
+
+}  // namespace yagi::cli
