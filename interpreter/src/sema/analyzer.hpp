@@ -54,6 +54,9 @@ std::optional<size_t> set_arity(const Analysis& analysis, const ast::SetExpr& se
 /// `name` is a reserved keyword of the language (spec 1).
 bool is_keyword(std::string_view name);
 
+/// "a" or "an", for the noun that follows.
+std::string article(std::string_view noun);
+
 /// "`while`", "`action goto`": how messages quote source text.
 std::string quoted(std::string_view text);
 

@@ -109,7 +109,7 @@ class DeclarationCollector {
     if (name.text.empty()) return false;  // an erroneous parse
     if (is_keyword(name.text)) {
       a_.report(Code::kReservedName, name.range,
-                quoted(name.text) + " is a keyword and cannot name a " + what);
+                quoted(name.text) + " is a keyword and cannot name " + article(what) + " " + what);
       return false;
     }
     const auto [it, inserted] = names.emplace(name.text, &name);
@@ -151,6 +151,12 @@ class DeclarationCollector {
 };
 
 }  // namespace
+
+std::string article(std::string_view noun) {
+  return noun.empty() || std::string_view("aeiou").find(noun.front()) == std::string_view::npos
+             ? "a"
+             : "an";
+}
 
 bool is_keyword(std::string_view name) {
   if (name.empty()) return false;

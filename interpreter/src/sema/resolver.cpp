@@ -119,8 +119,10 @@ class Resolver {
     for (const ast::Variable& v : decl.externals) {
       externals.emplace_back(v.name, declare_variable(v, SymbolKind::kExternal, decl.id));
     }
+    for (const auto& external : externals) hidden_externals_.insert(external.first);
     if (decl.precondition) walk(*decl.precondition);
     if (decl.signal) walk_reads(*decl.signal);
+    hidden_externals_.clear();
     if (decl.effect) {
       for (const auto& [name, symbol] : externals) frame.variables[name] = symbol;
       collect_assigned(*decl.effect, frame.assigned_anywhere);
@@ -240,7 +242,7 @@ class Resolver {
   }
 
   void resolve_call(const ast::Statement& s) {
-    if (s.name.text.empty()) return;
+    if (s.name.text.empty() || is_keyword(s.name.text)) return;
     const ast::ActionDecl* action = a_.model.action(s.name.text);
     const ast::ProcDecl* procedure = a_.model.procedure(s.name.text);
     if (action == nullptr && procedure == nullptr) {
@@ -419,9 +421,10 @@ class Resolver {
       if (relation != nullptr) {
         report_arity(pattern, *relation);
       } else {
+        const size_t n = pattern.elements.size();
         a_.report(Code::kTupleArity, pattern.range,
-                  "pattern has " + std::to_string(pattern.elements.size()) +
-                      " elements but the set has arity " + std::to_string(*arity));
+                  "pattern has " + std::to_string(n) + (n == 1 ? " element" : " elements") +
+                      " but the set has arity " + std::to_string(*arity));
       }
       return;
     }
@@ -481,7 +484,8 @@ class Resolver {
   // ---------------------------------------------------------------- names
 
   const ast::RelationDecl* resolve_relation(const ast::Name& name) {
-    if (name.text.empty()) return nullptr;
+    // A keyword here is the debris of a syntax error, which is reported already.
+    if (name.text.empty() || is_keyword(name.text)) return nullptr;
     const ast::RelationDecl* decl = a_.model.relation(name.text);
     if (decl == nullptr) {
       std::string message = quoted(name.text) + " is not a declared fluent or fact";
@@ -610,6 +614,7 @@ class Resolver {
   std::vector<BinderScope> binders_;
   bool in_effect_ = false;
   std::unordered_map<std::string, SourceRange> first_global_assignment_;
+  std::set<std::string> hidden_externals_;  // externals not yet bound (precondition, signal)
 };
 
 }  // namespace
