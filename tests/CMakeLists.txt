@@ -36,3 +36,8 @@ if(TARGET yagi_runtime_tests)
     YAGI_EXAMPLE_PLUGIN="$<TARGET_FILE:yagi_example_plugin>")
   add_dependencies(yagi_runtime_tests yagi_example_plugin)
 endif()
+
+# The shared conformance programs (shared/conformance beside the checkout), run end to end.
+add_test(NAME conformance.shared
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run_conformance.sh $<TARGET_FILE:yagi>
+    ${PROJECT_SOURCE_DIR}/../shared/conformance)

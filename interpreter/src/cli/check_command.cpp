@@ -22,20 +22,8 @@ int run_check(const std::vector<std::string>& args) {
       "max-per-file", po::value<size_t>()->default_value(200),
       "print at most this many diagnostics per file (0: no limit)")(
       "file", po::value<std::vector<std::string>>()->default_value({}, ""), "input files");
-  po::positional_options_description positional;
-  positional.add("file", -1);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& error) {
-    std::cerr << "yagi check: " << error.what() << "\n" << options;
-    return kUsageOrIo;
-  }
-  if (vm.count("help") != 0U) {
-    std::cout << options;
-    return kOk;
-  }
+  if (auto exit = parse_options("check", options, -1, args, vm)) return *exit;
   const std::string format = vm["format"].as<std::string>();
   if (format != "text" && format != "json") {
     std::cerr << "yagi check: --format must be text or json, not '" << format << "'\n";

@@ -32,20 +32,8 @@ int run_parse(const std::vector<std::string>& args) {
   po::options_description options("yagi parse [options] FILE...");
   options.add_options()("help,h", "show this help")("quiet,q", "print nothing but syntax errors")(
       "file", po::value<std::vector<std::string>>()->default_value({}, ""), "input files");
-  po::positional_options_description positional;
-  positional.add("file", -1);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& error) {
-    std::cerr << "yagi parse: " << error.what() << "\n" << options;
-    return kUsageOrIo;
-  }
-  if (vm.count("help") != 0U) {
-    std::cout << options;
-    return kOk;
-  }
+  if (auto exit = parse_options("parse", options, -1, args, vm)) return *exit;
   const auto& files = vm["file"].as<std::vector<std::string>>();
   if (files.empty()) {
     std::cerr << "yagi parse: no input files\n" << options;

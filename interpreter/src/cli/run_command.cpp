@@ -109,20 +109,8 @@ std::optional<int> parse_arguments(const std::vector<std::string>& args, RunArgu
       "print-state", po::bool_switch(&out.print_state),
       "print every relation after the run, also after a failure")("file", po::value(&out.file),
                                                                   "the program");
-  po::positional_options_description positional;
-  positional.add("file", 1);
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& error) {
-    std::cerr << "yagi run: " << error.what() << "\n" << options;
-    return kUsageOrIo;
-  }
-  if (vm.count("help") != 0U) {
-    std::cout << options;
-    return kOk;
-  }
+  if (auto exit = parse_options("run", options, 1, args, vm)) return *exit;
   if (out.file.empty()) {
     std::cerr << "yagi run: no program given\n" << options;
     return kUsageOrIo;
