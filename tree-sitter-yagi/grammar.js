@@ -62,6 +62,7 @@ module.exports = grammar({
     $._unclosed_pick,
     $._unclosed_choose,
     $._unclosed_search,
+    $._missing_operand,
     $._error_sentinel, // never in a rule: valid only during error recovery
   ],
 
@@ -126,7 +127,7 @@ module.exports = grammar({
 
     precondition_section: $ => seq('precondition', ':', field('condition', $._formula), ';'),
 
-    effect_section: $ => seq('effect', ':', field('body', $.block)),
+    effect_section: $ => seq('effect', ':', optional(field('body', $.block))),
 
     signal_section: $ => seq('signal', ':', field('value', $._value_expression), ';'),
 
@@ -134,7 +135,7 @@ module.exports = grammar({
       'proc',
       field('name', $.identifier),
       field('parameters', $.parameter_list),
-      field('body', $.block),
+      optional(field('body', $.block)),
       closer($, 'proc', $._unclosed_proc),
     ),
 
@@ -142,7 +143,7 @@ module.exports = grammar({
       'exogenous-event',
       field('name', $.identifier),
       field('parameters', $.parameter_list),
-      field('body', $.block),
+      optional(field('body', $.block)),
       closer($, 'exogenous-event', $._unclosed_event),
     ),
 
@@ -159,6 +160,9 @@ module.exports = grammar({
 
     // ------------------------------------------------------------------ statements (5)
 
+    // Never empty in a valid program (spec 2); the grammar lets a construct's block be
+    // absent so that error recovery can resume at its `end`, and tools report the
+    // absence as a syntax error.
     block: $ => repeat1($._statement),
 
     _statement: $ => choice(
@@ -206,8 +210,8 @@ module.exports = grammar({
       'if',
       field('condition', $._formula),
       'then',
-      field('consequence', $.block),
-      optional(seq('else', field('alternative', $.block))),
+      optional(field('consequence', $.block)),
+      optional(seq('else', optional(field('alternative', $.block)))),
       closer($, 'if', $._unclosed_if),
     ),
 
@@ -215,7 +219,7 @@ module.exports = grammar({
       'while',
       field('condition', $._formula),
       'do',
-      field('body', $.block),
+      optional(field('body', $.block)),
       closer($, 'while', $._unclosed_while),
     ),
 
@@ -225,7 +229,7 @@ module.exports = grammar({
       'in',
       field('source', $._set_expression),
       'do',
-      field('body', $.block),
+      optional(field('body', $.block)),
       closer($, 'for', $._unclosed_for),
     ),
 
@@ -235,18 +239,18 @@ module.exports = grammar({
       'from',
       field('source', $._set_expression),
       'such',
-      field('body', $.block),
+      optional(field('body', $.block)),
       closer($, 'pick', $._unclosed_pick),
     ),
 
     choose_statement: $ => seq(
       'choose',
-      field('branch', $.block),
-      repeat1(seq('or', field('branch', $.block))),
+      optional(field('branch', $.block)),
+      repeat1(seq('or', optional(field('branch', $.block)))),
       closer($, 'choose', $._unclosed_choose),
     ),
 
-    search_statement: $ => seq('search', field('body', $.block), closer($, 'search', $._unclosed_search)),
+    search_statement: $ => seq('search', optional(field('body', $.block)), closer($, 'search', $._unclosed_search)),
 
     empty_statement: _ => ';',
 
@@ -309,6 +313,7 @@ module.exports = grammar({
     // ------------------------------------------------------------------ sets, tuples, values (7)
 
     _set_expression: $ => choice(
+      prec(1, $.missing_operand),
       $.relation_reference,
       $.set_literal,
       $.tuple,
@@ -336,7 +341,10 @@ module.exports = grammar({
 
     unknown: _ => '*',
 
-    _value_expression: $ => choice($.string, $.variable, $.concatenation),
+    _value_expression: $ => choice($.string, $.variable, $.concatenation, $.missing_operand),
+
+    // Zero width, from the external scanner: an operand is required here but absent.
+    missing_operand: $ => $._missing_operand,
 
     concatenation: $ => prec.left(PREC.concatenation, seq(
       field('left', $._value_expression),

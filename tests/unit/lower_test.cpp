@@ -18,6 +18,7 @@
 #include "yagi/ast/ast.hpp"
 #include "yagi/diagnostics/diagnostic.hpp"
 #include "yagi/syntax/lower.hpp"
+#include "yagi/syntax/syntax_diagnostics.hpp"
 #include "yagi/syntax/syntax_tree.hpp"
 
 namespace fs = std::filesystem;
@@ -498,10 +499,20 @@ bool has_missing_closer(TSNode node) {
   return false;
 }
 
+/// No syntax error at all, including those tree-sitter does not count (unclosed constructs,
+/// missing operands, empty blocks): exactly what the syntax diagnostics say.
+bool is_clean(const Lowered& lowered) {
+  yagi::SourceManager sources;
+  const auto id = sources.add("t.y", std::string(lowered.tree.text()));
+  yagi::DiagnosticList diagnostics;
+  yagi::syntax::syntax_diagnostics(lowered.tree, sources.file(id), diagnostics);
+  return diagnostics.empty();
+}
+
 /// Lowers `text` and checks the invariants; complete ones if the parse has no error at all.
 Lowered lower_and_check(std::string text) {
   Lowered lowered = lower_text(std::move(text));
-  const bool clean = !lowered.tree.has_errors() && !has_missing_closer(lowered.tree.root());
+  const bool clean = is_clean(lowered) && !has_missing_closer(lowered.tree.root());
   Checker(lowered, clean).run();
   return lowered;
 }

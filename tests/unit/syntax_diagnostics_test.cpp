@@ -299,7 +299,7 @@ TEST_CASE("unexpected tokens are quoted") {
   CHECK(paren.column == 13);
   CHECK(only(")\nfluent g;\n").message == "unexpected `)`");
   CHECK(only("fluent f[String];\nf += {\"a\",};\n").message == "unexpected `,`");
-  CHECK(only("fluent f[String];\nf += ;\n").message == "unexpected `+=`");
+  CHECK(only("fluent f[String];\nf += ;\n").message == "expected a set after `+=`");
 }
 
 TEST_CASE("a garbage line is one diagnostic covering the line's garbage") {

@@ -1,5 +1,5 @@
 /*
- * External scanner for YAGI: the zero-width `missing_closer` token.
+ * External scanner for YAGI: the zero-width `missing_closer` and `missing_operand` tokens.
  *
  * Multi-word closers (`end while`, `end proc`, ...) are two tokens, and tree-sitter's error
  * recovery inserts at most one missing token, so a forgotten `end while` used to swallow the
@@ -9,6 +9,12 @@
  * file, it emits a zero-width token that closes the construct. The tree then shows exactly
  * which construct is unclosed, and everything after it parses normally. Tools report every
  * `missing_closer` node as a syntax error.
+ *
+ * Likewise, where an operand (a value or set expression) is required but the next token can
+ * only follow one (`;`, `,`, `end`, `then`, `do`, `such`, `else`, `or`, `and`, `implies`, a
+ * declaration keyword, `@include`, the end of the file), it emits a zero-width
+ * `missing_operand`, so half-typed code such as `f += ` before `end proc` stays one local
+ * error. A closing `)` is deliberately not a trigger: an argument list may be empty.
  *
  * The scanner never fires during error recovery (tree-sitter then marks every external token
  * valid; the sentinel detects that), so it cannot make recovery worse.
@@ -31,6 +37,7 @@ enum TokenType {
   UNCLOSED_PICK,
   UNCLOSED_CHOOSE,
   UNCLOSED_SEARCH,
+  MISSING_OPERAND,
   ERROR_SENTINEL,
 };
 
@@ -38,6 +45,11 @@ enum TokenType {
 static const char *const CLOSER_KEYWORDS[] = {
     "action", "proc", "exogenous-event", "sense", "if",
     "while",  "for",  "pick",            "choose", "search",
+};
+
+/* Words that can follow an operand but never begin one. */
+static const char *const AFTER_OPERAND_KEYWORDS[] = {
+    "end", "then", "do", "such", "else", "or", "and", "implies",
 };
 
 /* Words that can only begin a top-level item, so they end every open construct. */
@@ -133,10 +145,36 @@ static bool construct_ends_here(TSLexer *lexer, const char *expected) {
   return is_declaration_keyword(word);
 }
 
+static bool is_after_operand_keyword(const char *word) {
+  for (unsigned i = 0; i < sizeof AFTER_OPERAND_KEYWORDS / sizeof *AFTER_OPERAND_KEYWORDS; i++) {
+    if (strcmp(word, AFTER_OPERAND_KEYWORDS[i]) == 0) return true;
+  }
+  return false;
+}
+
+/* True when what follows cannot begin an operand. */
+static bool operand_missing_here(TSLexer *lexer) {
+  if (!skip_trivia(lexer)) return false;
+  if (lexer->eof(lexer)) return true;
+  int32_t c = lexer->lookahead;
+  if (c == ';' || c == ',' || c == '@') return true;
+  char word[MAX_WORD + 1];
+  if (read_word(lexer, word) == 0) return false;
+  return is_after_operand_keyword(word) || is_declaration_keyword(word);
+}
+
 bool tree_sitter_yagi_external_scanner_scan(void *payload, TSLexer *lexer,
                                             const bool *valid_symbols) {
   (void)payload;
   if (valid_symbols[ERROR_SENTINEL]) return false;
+  if (valid_symbols[MISSING_OPERAND]) {
+    lexer->mark_end(lexer); /* zero width */
+    if (operand_missing_here(lexer)) {
+      lexer->result_symbol = MISSING_OPERAND;
+      return true;
+    }
+    return false;
+  }
   for (unsigned type = UNCLOSED_ACTION; type <= UNCLOSED_SEARCH; type++) {
     if (!valid_symbols[type]) continue;
     lexer->mark_end(lexer); /* zero width: we only look ahead */

@@ -324,6 +324,7 @@ class Collector {
   void check_comment(TSNode node);
   void on_unclosed(TSNode node);
   void on_missing(TSNode node, const char* field);
+  void check_blocks(TSNode node);
   void on_error(TSNode node);
 
   bool report_stray_keyword();
@@ -437,6 +438,68 @@ void Collector::visit(TSNode node, const char* field) {
     on_missing(node, field);
   } else if (type_of(node) == "missing_closer") {
     on_unclosed(node);
+  } else if (type_of(node) == "missing_operand") {
+    on_missing(node, field);  // the scanner's zero-width stand-in for a missing operand
+  } else {
+    check_blocks(node);
+  }
+}
+
+// The grammar lets a construct's block be absent, so that recovery can resume at its `end`;
+// in a valid program a block is never empty (spec 2).
+void Collector::check_blocks(TSNode node) {
+  struct Intro {
+    std::string_view construct;
+    std::array<std::string_view, 2> tokens;  // the tokens a block follows ("" = none)
+  };
+  static constexpr Intro kIntros[] = {
+      {"procedure_declaration", {"parameter_list"}},
+      {"exogenous_event_declaration", {"parameter_list"}},
+      {"effect_section", {":"}},
+      {"if_statement", {"then", "else"}},
+      {"while_statement", {"do"}},
+      {"foreach_statement", {"do"}},
+      {"pick_statement", {"such"}},
+      {"choose_statement", {"choose", "or"}},
+      {"search_statement", {"search"}},
+  };
+  const std::string_view type = type_of(node);
+  const Intro* intro_of = nullptr;
+  for (const Intro& candidate : kIntros) {
+    if (candidate.construct == type) intro_of = &candidate;
+  }
+  if (intro_of == nullptr) return;
+  const uint32_t count = ts_node_child_count(node);
+  for (uint32_t i = 0; i < count; ++i) {
+    const TSNode intro = ts_node_child(node, i);
+    const std::string_view intro_type = type_of(intro);
+    if (intro_type.empty() ||
+        (intro_type != intro_of->tokens[0] && intro_type != intro_of->tokens[1])) {
+      continue;
+    }
+    // Within an effect section the block follows the section; elsewhere the next child.
+    uint32_t j = i + 1;  // the next child that is not a comment
+    while (j < count && type_of(ts_node_child(node, j)) == "comment") ++j;
+    if (j < count) {
+      const std::string_view next = type_of(ts_node_child(node, j));
+      if (next == "block" || next == "ERROR" || next == "missing_closer") continue;
+      if (ts_node_is_missing(ts_node_child(node, j))) continue;
+    } else if (type == "effect_section") {
+      // `effect:` followed directly by `signal:` or `end action`.
+    } else {
+      continue;
+    }
+    const uint32_t at = ts_node_end_byte(intro);
+    const std::string_view shown =
+        type_of(intro) == "parameter_list"
+            ? std::string_view(type == "procedure_declaration" ? "the parameters of `proc`"
+                                                               : "the parameters of the event")
+            : std::string_view();
+    add(Code::kMissingToken, {at, at}, {at, at},
+        "expected a statement after " +
+            (shown.empty() ? "`" + std::string(intro_type == ":" ? "effect:" : intro_type) + "`"
+                           : std::string(shown)) +
+            ": a block cannot be empty");
   }
 }
 

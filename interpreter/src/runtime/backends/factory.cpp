@@ -1,0 +1,45 @@
+// make_system_interface: the `--backend` specification → a backend.
+
+#include <iostream>
+#include <stdexcept>
+
+#include "console_backend.hpp"
+#include "plugin_backend.hpp"
+#include "process_backend.hpp"
+#include "sim_backend.hpp"
+#include "yagi/runtime/system_interface.hpp"
+
+namespace yagi::runtime {
+
+std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec) {
+  // The kind ends at the first ':' (or, for process options, at the '[').
+  const size_t end = spec.find_first_of(":[");
+  const std::string kind = spec.substr(0, end);
+  const std::string rest = end == std::string::npos ? "" : spec.substr(end);
+  const std::string argument = rest.starts_with(':') ? rest.substr(1) : "";
+  if (kind == "console" && rest.empty()) {
+    // Signals and prompts share stderr: stdout stays the program's own output (`F;`, the
+    // printed state), so `yagi run … < answers > out` captures exactly that.
+    return std::make_unique<backends::ConsoleSystemInterface>(std::cin, std::cerr, std::cerr);
+  }
+  if (kind == "sim" && rest.starts_with(':') && !argument.empty()) {
+    return std::make_unique<backends::SimSystemInterface>(backends::load_sim_script(argument));
+  }
+  if (kind == "process") {
+    return std::make_unique<backends::ProcessSystemInterface>(backends::parse_process_spec(rest));
+  }
+  if (kind == "plugin" && rest.starts_with(':') && !argument.empty()) {
+    // The path ends at the next ':'; everything after it, colons included, is the config.
+    const size_t colon = argument.find(':');
+    return backends::load_plugin(argument.substr(0, colon),
+                                 colon == std::string::npos ? "" : argument.substr(colon + 1));
+  }
+  if (kind == "console" || kind == "sim" || kind == "plugin") {
+    throw std::runtime_error("malformed backend '" + spec +
+                             "'; expected console, sim:FILE, process:COMMAND or plugin:PATH");
+  }
+  throw std::runtime_error("unknown backend '" + kind +
+                           "'; expected console, sim:FILE, process:COMMAND or plugin:PATH");
+}
+
+}  // namespace yagi::runtime

@@ -1,0 +1,32 @@
+#pragma once
+
+// JSON helpers shared by the sim and process backends: parse errors with line and column,
+// and the one event format both use ({"name": …, "args": {…} or […]}).
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "yagi/runtime/system_interface.hpp"
+
+namespace yagi::runtime::backends {
+
+/// Objects keep their keys in file order, so reports list arguments as written.
+using Json = nlohmann::ordered_json;
+
+/// Parses `text`; on a syntax error throws std::runtime_error
+/// "ORIGIN:LINE:COLUMN: invalid JSON: …".
+Json parse_json(const std::string& text, const std::string& origin);
+
+/// nlohmann's description of a parse error without its "[json.exception…] parse error at
+/// line 1, column 2: " prefix, for messages that give the location their own way.
+std::string parse_error_text(const Json::parse_error& error);
+
+/// An event from its name and `args`: an object maps parameter names to values (a missing
+/// leading `$` is added), an array gives values by position, null means no values. Values
+/// must be strings. Throws std::runtime_error mentioning `where` on anything else.
+ExogenousEvent make_event(const std::string& name, const Json& args, const std::string& where);
+
+/// The JSON type of `value`, for error messages ("a number", "an object").
+std::string describe_type(const Json& value);
+
+}  // namespace yagi::runtime::backends
