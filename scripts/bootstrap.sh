@@ -9,6 +9,7 @@ packages=(
   libtree-sitter-dev nlohmann-json3-dev libsqlite3-dev sqlite3
   libboost-dev libboost-program-options-dev doctest-dev
   clang-format python3
+  libtomlplusplus-dev pre-commit python3-jsonschema
 )
 missing=()
 for p in "${packages[@]}"; do
