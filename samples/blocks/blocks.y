@@ -3,7 +3,9 @@
 // `search` moves blocks until A stands on B; the final `test` demands the rest of the goal,
 // so the planner rejects the greedy plans that put A on B too early and finds the shortest
 // plan for the whole goal: C to the table, D to the table, B onto C, A onto B.
-// Run it with `yagi run samples/blocks/blocks.y --trace`.
+// It needs no robot: from the repository root, run
+// `yagi run samples/blocks/blocks.y`
+// (the console backend prints the plan's signals on stderr).
 
 // on[b][p]: block b lies directly on p, another block or the table.
 fluent on[{"A", "B", "C", "D"}][{"A", "B", "C", "D", "table"}];

@@ -1,8 +1,12 @@
 // The classic Golog elevator (Reiter, "Knowledge in Action"), run online without search:
 // while some call button is lit, the controller picks a lit floor, drives there, turns the
 // button off and cycles the door; then it parks on the ground floor with the door open.
-// Calls made while it runs arrive as the exogenous event call_button. Run it with
-// `yagi run samples/elevator/elevator.y` (add `--trace` to see the signals it sends).
+// Calls made while it runs arrive as the exogenous event call_button. From the repository
+// root, run it without a robot (the console backend prints the signals on stderr):
+// `yagi run samples/elevator/elevator.y`
+// or with a scripted robot on which passengers call floor 5 when the door first opens and
+// floor 1 when the car goes up to 6:
+// `yagi run samples/elevator/elevator.y --backend sim:samples/elevator/elevator.sim.json`
 
 fluent current_floor[{"1", "2", "3", "4", "5", "6"}];
 
@@ -74,7 +78,7 @@ current_floor = {"4"};
 on = {<"2">, <"3">, <"6">};
 
 // Serve the lit floors in any order (online, pick chooses at random).
-while exists <$f> in on do
+while exists <_> in on do
   pick <$f> from on such
     serve($f);
   end pick

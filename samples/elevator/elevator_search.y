@@ -3,7 +3,9 @@
 // `(currentFloor = n)? | up(n) | down(n)` and the floors are served in an order chosen by
 // `pick`; breadth-first search finds the plan with the fewest actions, which serves floor 3
 // first (the car is already there) and floor 1 last (where it parks), and then executes it.
-// Run it with `yagi run samples/elevator/elevator_search.y --trace`.
+// It needs no robot: from the repository root, run
+// `yagi run samples/elevator/elevator_search.y`
+// (the console backend prints the plan's signals on stderr).
 
 fluent current_floor[{"1", "2", "3", "4"}];
 
@@ -69,7 +71,7 @@ current_floor = {<"3">};
 on = {"1", "3", "4"};
 
 search
-  while exists <$f> in on do
+  while exists <_> in on do
     pick <$f> from on such
       serve($f);
     end pick

@@ -2,8 +2,11 @@
 // production.y, after the agent of the 2015 YAGI paper (Ferrein, Steinbauer et al.): the
 // pucks and places of the arena, the robot's skills (called through the Fawkes behaviour
 // engine), and the referee box (refbox) messages as exogenous events. This file is not a
-// program of its own; it is pulled in with `@include "domain.y";`, e.g. by
-// `yagi run samples/rcll/exploration.y`.
+// program of its own; it is pulled in with `@include "domain.y";` by exploration.y and
+// production.y (see their headers for the run commands).
+// sample: include-only
+
+// yagi-lint: disable-file unused-relation unused-action unused-event effect-unmentioned-relation -- a library shared by exploration.y and production.y: each agent uses only part of it
 
 // ---------------------------------------------------------------------------------------
 // World state
@@ -97,8 +100,8 @@ end action
 
 // Puts the carried puck into the machine's input.
 action load_machine($M)
-precondition: robot_at == {<$M>} and exists <$p> in holding
-  and not (exists <$q, $M> in is_at);
+precondition: robot_at == {<$M>} and exists <_> in holding
+  and not (exists <_, $M> in is_at);
 effect:
   foreach <$p> in holding do
     is_at += <$p, $M>;
@@ -110,7 +113,7 @@ end action
 // Takes the puck back out of the machine. A green light (and only a green light) means the
 // machine has transformed it according to its recipe.
 action unload_machine($M)
-precondition: robot_at == {<$M>} and holding == {} and exists <$p, $M> in is_at;
+precondition: robot_at == {<$M>} and holding == {} and exists <_, $M> in is_at;
 effect:
   foreach <$p, $M> in is_at do
     is_at -= <$p, $M>;

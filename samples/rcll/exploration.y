@@ -3,8 +3,14 @@
 // reads its signal light, reports the machine type the light stands for, and marks the
 // machine explored, until every machine is done or the phase ends. The domain (fluents,
 // skills, refbox events) comes from domain.y. Run it with a backend that talks to the robot
-// and the refbox, or with a scripted simulation of both:
-// `yagi run samples/rcll/exploration.y --backend sim:SCRIPT.sim.json`.
+// and the refbox, or, from the repository root, with the scripted simulation of both beside
+// this file:
+// `yagi run samples/rcll/exploration.y --backend sim:samples/rcll/exploration.sim.json`
+// In that scenario the refbox starts the exploration phase, announces the light codes of
+// T1, T5 and RECYCLE, the robot's blackboard comes online, and the refbox asks for M1, M7,
+// M12 and R1. The drive to R1 fails; the lights read are, in visiting order, the T1 code,
+// a misread (all BLINK, not reported) and the T5 code. So every machine ends up explored
+// and two are reported, which ones depending on the seed.
 
 @include "domain.y";
 
@@ -27,10 +33,10 @@ end proc
 
 proc exploration()
   // The refbox announces the machines shortly after the phase has started.
-  while not (exists <$m> in machines) do
+  while not (exists <_> in machines) do
     sleep_ms("1000");
   end while
-  while phase == {"EXPLORATION"} and exists <$m> in machines - explored do
+  while phase == {"EXPLORATION"} and exists <_> in machines - explored do
     pick <$M> from machines - explored such
       explore($M);
     end pick

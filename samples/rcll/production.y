@@ -3,8 +3,14 @@
 // robot fetches a raw puck (S0) from the input storage, has a T5 machine turn it into a P3
 // product, and delivers the product at the delivery gate. The domain (fluents, skills,
 // refbox events) comes from domain.y. Run it with a backend that talks to the robot and
-// the refbox, or with a scripted simulation of both:
-// `yagi run samples/rcll/production.y --backend sim:SCRIPT.sim.json`.
+// the refbox, or, from the repository root, with the scripted simulation of both beside
+// this file:
+// `yagi run samples/rcll/production.y --backend sim:samples/rcll/production.sim.json`
+// In that scenario the refbox starts the production phase, the blackboard comes online, the
+// refbox announces M3 as T5 (and M5 as T1); the first drive to M3 fails and is retried, the
+// first product needs two yellow lights before the green one, the second puck is rejected
+// once (red) and fed again, and the game ends (POST_GAME) right after the third delivery,
+// which ends the loop with three P3 products at the delivery gate.
 
 @include "domain.y";
 

@@ -150,6 +150,13 @@ int run_run(const std::vector<std::string>& args) {
     return kUsageOrIo;
   }
 
+  if (!run.procedure.empty() && model.procedure(run.procedure) == nullptr &&
+      model.action(run.procedure) == nullptr) {
+    std::cerr << "yagi run: --proc " << run.procedure << ": " << run.file
+              << " declares no procedure or action of that name\n";
+    return kUsageOrIo;
+  }
+
   std::unique_ptr<runtime::SystemInterface> system;
   std::unique_ptr<runtime::SqliteStore> store;
   std::ofstream trace;

@@ -1,0 +1,4 @@
+// Included by includes.y.
+@include "b.y";
+@include "sub/c.y";
+note("a");
