@@ -27,6 +27,8 @@ include(doctest)
 
 add_subdirectory(tree-sitter-yagi)
 add_subdirectory(interpreter)
+add_subdirectory(formatter)
+add_subdirectory(linter)
 add_subdirectory(tests)
 if(YAGI_BENCHMARKS)
   add_subdirectory(bench)

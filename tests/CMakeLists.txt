@@ -41,3 +41,22 @@ endif()
 add_test(NAME conformance.shared
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run_conformance.sh $<TARGET_FILE:yagi>
     ${PROJECT_SOURCE_DIR}/../shared/conformance)
+add_subdirectory(linter)
+add_subdirectory(formatter)
+
+# The sample programs, each run the way its header says (with its sim scenario), checked.
+add_test(NAME samples.run
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/samples/run_samples.sh $<TARGET_FILE:yagi>
+    ${PROJECT_SOURCE_DIR})
+
+# Our own conformance programs (same format as shared/conformance), and reproducible seeds.
+add_test(NAME conformance.own
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run_conformance.sh $<TARGET_FILE:yagi>
+    ${CMAKE_CURRENT_SOURCE_DIR}/conformance/programs)
+add_test(NAME conformance.seeds
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/seeds_test.sh $<TARGET_FILE:yagi>)
+
+# Every ```yagi block of docs/language-tour.md runs with the exit status the tour says.
+add_test(NAME docs.language_tour
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/language_tour_test.sh $<TARGET_FILE:yagi>
+    ${PROJECT_SOURCE_DIR})
