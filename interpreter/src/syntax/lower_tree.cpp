@@ -93,15 +93,13 @@ bool is_value_kind(NodeKind kind) {
 }
 
 TSNode field(TSNode node, std::string_view name) {
-  TSNode found{};
-  bool done = false;
-  for_each_field(node, name, [&](TSNode child) {
-    if (!done) {
-      found = child;
-      done = true;
-    }
-  });
-  return found;
+  // The runtime's own lookup walks the children without allocating a cursor; lowering calls
+  // this for nearly every node, so it dominates lowering time otherwise.
+  if (ts_node_is_null(node)) return TSNode{};
+  const TSNode child =
+      ts_node_child_by_field_name(node, name.data(), static_cast<uint32_t>(name.size()));
+  if (ts_node_is_null(child) || is_error(child) || ts_node_is_extra(child)) return TSNode{};
+  return child;
 }
 
 TSNode first_token(TSNode node) {
