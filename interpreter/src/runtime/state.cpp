@@ -6,40 +6,69 @@ namespace yagi::runtime {
 
 namespace {
 
-const std::shared_ptr<const TupleSet>& empty_relation() {
-  static const auto empty = std::make_shared<const TupleSet>();
+// Shared by every empty relation; the static's own reference keeps it from ever being
+// changed in place.
+const std::shared_ptr<TupleSet>& empty_relation() {
+  static const auto empty = std::make_shared<TupleSet>();
   return empty;
 }
 
-/// Content hash of one relation. Tuples are visited in sorted order, so equal sets hash
-/// equally however they were built.
-size_t hash_relation(const TupleSet& relation) {
+/// A well-mixed hash of one tuple (splitmix64's finaliser over a combination of the values).
+size_t hash_tuple(const Tuple& tuple) {
   const std::hash<std::string> hash_value;
-  size_t r = relation.size();
-  for (const Tuple& tuple : relation) {
-    for (const Value& value : tuple) r = r * 1099511628211ULL ^ hash_value(value);
-    r = r * 31 + tuple.size();
-  }
-  return r;
+  uint64_t h = tuple.size();
+  for (const Value& value : tuple)
+    h = (h ^ hash_value(value)) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebULL;
+  h ^= h >> 31;
+  return static_cast<size_t>(h);
+}
+
+/// A relation's hash is the sum of its tuples' hashes: independent of how the set was built,
+/// and updated by one addition or subtraction per inserted or erased tuple.
+size_t hash_relation(const TupleSet& relation) {
+  size_t h = 0;
+  for (const Tuple& tuple : relation) h += hash_tuple(tuple);
+  return h;
 }
 
 }  // namespace
 
 State::State(size_t relation_count)
-    : relations_(relation_count, empty_relation()),
-      hashes_(relation_count, hash_relation(*empty_relation())) {}
+    : relations_(relation_count, empty_relation()), hashes_(relation_count, 0) {}
 
 void State::set(RelationIndex index, TupleSet tuples) {
-  // Hashing here costs no more than building the set did, and keeps hash() independent of
-  // the database size: search hashes every state it meets.
   const size_t h = hash_relation(tuples);
-  relations_.at(index) = std::make_shared<const TupleSet>(std::move(tuples));
+  relations_.at(index) = std::make_shared<TupleSet>(std::move(tuples));
   hashes_[index] = h;
+}
+
+TupleSet& State::unshared(RelationIndex index) {
+  std::shared_ptr<TupleSet>& relation = relations_.at(index);
+  if (relation.use_count() != 1) relation = std::make_shared<TupleSet>(*relation);
+  return *relation;
+}
+
+bool State::insert(RelationIndex index, const Tuple& tuple) {
+  if (relations_.at(index)->count(tuple) != 0) return false;  // no copy for a no-op
+  unshared(index).insert(tuple);
+  hashes_[index] += hash_tuple(tuple);
+  return true;
+}
+
+bool State::erase(RelationIndex index, const Tuple& tuple) {
+  if (relations_.at(index)->count(tuple) == 0) return false;
+  unshared(index).erase(tuple);
+  hashes_[index] -= hash_tuple(tuple);
+  return true;
 }
 
 RelationIndex State::add_relation() {
   relations_.push_back(empty_relation());
-  hashes_.push_back(hash_relation(*empty_relation()));
+  hashes_.push_back(0);
   return relations_.size() - 1;
 }
 

@@ -100,6 +100,8 @@ class Interpreter {
   std::string format_state() const;
   /// Online transition steps executed so far.
   uint64_t steps() const;
+  /// States expanded so far by the searches that found a plan (bench/interpreter_bench.cpp).
+  uint64_t search_states() const;
   /// The seed in use (RunOptions::seed).
   uint64_t seed() const;
 

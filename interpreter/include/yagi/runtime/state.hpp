@@ -30,17 +30,27 @@ class State {
   const TupleSet& relation(RelationIndex index) const { return *relations_.at(index); }
   /// Replaces one relation; other relations stay shared with the states this was copied from.
   void set(RelationIndex index, TupleSet tuples);
+  /// Adds one tuple; false when it was already there. Copy-on-write: the relation is copied
+  /// first only when another state shares it, so repeated small changes to a relation this
+  /// state owns cost O(log n), not O(n).
+  bool insert(RelationIndex index, const Tuple& tuple);
+  /// Removes one tuple; false when it was not there. Copy-on-write like insert().
+  bool erase(RelationIndex index, const Tuple& tuple);
   /// Adds an (initially empty) relation at the end; returns its index.
   RelationIndex add_relation();
 
   /// Equal contents (cheap when relations are shared).
   friend bool operator==(const State& a, const State& b);
   /// A hash of the contents, for duplicate-state pruning in search. O(relations): each
-  /// relation's hash is computed once, when it is set, and shared with the relation.
+  /// relation's hash is kept up to date as it changes (a sum of tuple hashes, so insert()
+  /// and erase() adjust it in O(1)).
   size_t hash() const;
 
  private:
-  std::vector<std::shared_ptr<const TupleSet>> relations_;
+  TupleSet& unshared(RelationIndex index);
+
+  // A relation is changed in place only while no other state shares it (use_count() == 1).
+  std::vector<std::shared_ptr<TupleSet>> relations_;
   std::vector<size_t> hashes_;  // hashes_[i] is the content hash of *relations_[i]
 };
 
