@@ -179,6 +179,9 @@ int run_run(const std::vector<std::string>& args) {
   }
   if (isatty(STDERR_FILENO) != 0) run.options.progress = print_progress;
   run.options.output = &std::cout;
+  run.options.warning = [](const std::string& message) {
+    std::cerr << "yagi run: warning: " << message << "\n";
+  };
   run.options.store = store.get();
   g_interrupted.store(false);
   run.options.cancel = &g_interrupted;
