@@ -60,3 +60,24 @@ add_test(NAME conformance.seeds
 add_test(NAME docs.language_tour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/language_tour_test.sh $<TARGET_FILE:yagi>
     ${PROJECT_SOURCE_DIR})
+add_subdirectory(lsp)
+
+# `yagi console`: scripted sessions on piped stdin, and the line editor on a pseudo terminal.
+add_test(NAME cli.console COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/console_test.sh
+  $<TARGET_FILE:yagi> ${PROJECT_SOURCE_DIR})
+
+# The VS Code extension (editors/vscode): install its locked npm dependencies, compile it and
+# run its unit tests (grammar, language configuration, .y detection, server path). Needs npm
+# and the npm registry; without npm the test is reported as skipped.
+find_program(NPM npm)
+if(NPM)
+  add_test(NAME editors.vscode
+    COMMAND sh -c "\"${NPM}\" ci --no-audit --no-fund && \"${NPM}\" run compile && \"${NPM}\" test"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/editors/vscode)
+  set_tests_properties(editors.vscode PROPERTIES TIMEOUT 900)
+else()
+  message(STATUS "npm not found: test editors.vscode (the VS Code extension) will be skipped")
+  add_test(NAME editors.vscode
+    COMMAND sh -c "echo 'editors.vscode skipped: npm not found (install Node.js >= 20 with npm)'; exit 77")
+  set_tests_properties(editors.vscode PROPERTIES SKIP_RETURN_CODE 77)
+endif()
