@@ -1,0 +1,68 @@
+#include "check_mode.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "completion.hpp"
+#include "diagnostics.hpp"
+#include "folding.hpp"
+#include "formatting.hpp"
+#include "hover.hpp"
+#include "navigation.hpp"
+#include "symbols.hpp"
+#include "uri.hpp"
+#include "workspace.hpp"
+
+namespace yagi::lsp {
+
+int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    err << "yagi-lsp: cannot read " << path << "\n";
+    return 2;
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
+  constexpr Encoding kEncoding = Encoding::kUtf16;
+
+  Workspace workspace;
+  const Document& doc = workspace.open(uri_of_path(absolute), 0, buffer.str());
+  const Analysis& analysis = workspace.analysis(doc);
+
+  json report;
+  report["diagnostics"] = to_lsp_diagnostics(analysis, DocsLinks{default_docs_base()}, kEncoding);
+  report["documentSymbol"] = document_symbols(analysis, kEncoding);
+  report["foldingRange"] = folding_ranges(analysis, kEncoding);
+  report["formatting"] = format_document(doc, json::object(), kEncoding);
+  json completions = completion(analysis, static_cast<uint32_t>(doc.text().size()), kEncoding);
+  json labels = json::array();
+  for (const json& item : completions["items"]) labels.push_back(item["label"]);
+  report["completionAtEnd"] = labels;
+
+  // Hover, definition, references and highlights at the first occurrence of each symbol.
+  json symbols = json::array();
+  std::set<sema::SymbolId> seen;
+  for (ast::NodeId id = 1; id <= analysis.program.node_count; ++id) {
+    const SourceRange* range = analysis.model.occurrence_range(id);
+    if (range == nullptr || range->file != analysis.file) continue;
+    const sema::Symbol* symbol = analysis.model.resolve(id);
+    if (symbol == nullptr) continue;
+    const auto symbol_id = static_cast<sema::SymbolId>(symbol - analysis.model.symbols().data());
+    if (!seen.insert(symbol_id).second) continue;
+    const uint32_t at = range->bytes.begin;
+    symbols.push_back({{"at", to_position(analysis.source().position(at, kEncoding))},
+                       {"name", symbol->name},
+                       {"hover", hover(analysis, at, kEncoding)},
+                       {"definition", definition(analysis, at, kEncoding)},
+                       {"references", references(analysis, at, true, kEncoding)},
+                       {"documentHighlight", document_highlight(analysis, at, kEncoding)}});
+  }
+  report["symbols"] = symbols;
+  out << report.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace yagi::lsp

@@ -1,0 +1,58 @@
+#include "document.hpp"
+
+#include <utility>
+
+namespace yagi::lsp {
+namespace {
+
+/// The tree-sitter point (row, byte column) of a byte offset.
+TSPoint point_of(const LineIndex& lines, std::string_view text, uint32_t offset) {
+  const Position p = lines.position(text, offset, Encoding::kUtf8);
+  return TSPoint{p.line, p.column};
+}
+
+/// The point reached after writing `inserted` starting at `start`.
+TSPoint point_after(TSPoint start, std::string_view inserted) {
+  const size_t last_newline = inserted.rfind('\n');
+  if (last_newline == std::string_view::npos) {
+    return TSPoint{start.row, start.column + static_cast<uint32_t>(inserted.size())};
+  }
+  uint32_t rows = 0;
+  for (char c : inserted) rows += c == '\n' ? 1u : 0u;
+  return TSPoint{start.row + rows, static_cast<uint32_t>(inserted.size() - last_newline - 1)};
+}
+
+}  // namespace
+
+Document::Document(std::string uri, std::string path, int version, std::string text)
+    : uri_(std::move(uri)),
+      path_(std::move(path)),
+      version_(version),
+      tree_(syntax::SyntaxTree::parse(std::move(text))),
+      lines_(tree_.text()) {}
+
+void Document::apply_change(const std::optional<TextRange>& range, const std::string& text,
+                            Encoding encoding) {
+  const std::string& old_text = tree_.text();
+  if (!range) {
+    tree_ = syntax::SyntaxTree::parse(text);
+    lines_ = LineIndex(tree_.text());
+    return;
+  }
+  uint32_t begin = lines_.offset(old_text, range->start, encoding);
+  uint32_t end = lines_.offset(old_text, range->end, encoding);
+  if (end < begin) std::swap(begin, end);
+  std::string new_text = old_text.substr(0, begin) + text + old_text.substr(end);
+  TSInputEdit edit;
+  edit.start_byte = begin;
+  edit.old_end_byte = end;
+  edit.new_end_byte = begin + static_cast<uint32_t>(text.size());
+  edit.start_point = point_of(lines_, old_text, begin);
+  edit.old_end_point = point_of(lines_, old_text, end);
+  edit.new_end_point = point_after(edit.start_point, text);
+  ts_tree_edit(tree_.raw(), &edit);
+  tree_ = syntax::SyntaxTree::reparse(tree_, std::move(new_text));
+  lines_ = LineIndex(tree_.text());
+}
+
+}  // namespace yagi::lsp

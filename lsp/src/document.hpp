@@ -1,0 +1,44 @@
+#pragma once
+
+// One open text document: its text, version and concrete syntax tree. Incremental changes
+// edit the text and the tree (ts_tree_edit + SyntaxTree::reparse with the old tree).
+
+#include <optional>
+#include <string>
+
+#include "yagi/source/line_index.hpp"
+#include "yagi/syntax/syntax_tree.hpp"
+
+namespace yagi::lsp {
+
+struct TextRange {
+  Position start;
+  Position end;
+};
+
+class Document {
+ public:
+  Document(std::string uri, std::string path, int version, std::string text);
+
+  /// Replaces `range` (or everything when it is absent) with `text`; positions are in
+  /// `encoding` units.
+  void apply_change(const std::optional<TextRange>& range, const std::string& text,
+                    Encoding encoding);
+
+  const std::string& uri() const { return uri_; }
+  const std::string& path() const { return path_; }
+  int version() const { return version_; }
+  void set_version(int version) { version_ = version; }
+  const std::string& text() const { return tree_.text(); }
+  const LineIndex& lines() const { return lines_; }
+  const syntax::SyntaxTree& tree() const { return tree_; }
+
+ private:
+  std::string uri_;
+  std::string path_;
+  int version_;
+  syntax::SyntaxTree tree_;
+  LineIndex lines_;
+};
+
+}  // namespace yagi::lsp

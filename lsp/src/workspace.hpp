@@ -1,0 +1,42 @@
+#pragma once
+
+// The open documents and their analyses (recomputed lazily after any document changes, since
+// a change in one buffer can change the program of another that includes it).
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis.hpp"
+#include "document.hpp"
+
+namespace yagi::lsp {
+
+class Workspace {
+ public:
+  Document& open(const std::string& uri, int version, std::string text);
+  void close(const std::string& uri);
+  /// The open document, or nullptr.
+  Document* find(const std::string& uri);
+  /// Call after editing a document.
+  void changed() { ++generation_; }
+
+  /// The other open documents whose last analysed program read the file at `path` (they
+  /// include it), in URI order.
+  std::vector<Document*> dependents(const std::string& path);
+
+  /// The analysis of an open document, current with every open buffer.
+  const Analysis& analysis(const Document& document);
+
+ private:
+  struct Cached {
+    uint64_t generation = 0;
+    std::unique_ptr<Analysis> analysis;
+  };
+  std::map<std::string, std::unique_ptr<Document>> documents_;  // by URI
+  std::map<std::string, Cached> cache_;                         // by URI
+  uint64_t generation_ = 1;
+};
+
+}  // namespace yagi::lsp

@@ -1,0 +1,25 @@
+#!/bin/sh
+# yagi-lsp --check on a sample prints every feature's answer as JSON; a missing file fails.
+# usage: check_mode_test.sh YAGI_LSP REPO
+set -eu
+lsp=$1
+repo=$2
+out=$("$lsp" --check "$repo/samples/hello.y")
+python3 - "$out" <<'PY'
+import json, sys
+report = json.loads(sys.argv[1])
+for key in ("diagnostics", "documentSymbol", "foldingRange", "formatting", "completionAtEnd",
+            "symbols"):
+    assert key in report, key
+assert report["diagnostics"] == [], report["diagnostics"]
+assert [s["name"] for s in report["documentSymbol"]] == ["greeted", "greet"]
+greeted = next(s for s in report["symbols"] if s["name"] == "greeted")
+assert "Everyone greeted so far." in greeted["hover"]["contents"]["value"]
+assert len(greeted["references"]) == 5, greeted["references"]
+assert "greet" in report["completionAtEnd"]
+PY
+if "$lsp" --check "$repo/no/such/file.y" 2>/dev/null; then
+  echo "expected a failure for a missing file" >&2
+  exit 1
+fi
+echo "check mode ok"
