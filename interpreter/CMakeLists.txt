@@ -16,8 +16,11 @@ add_library(yagi_runtime STATIC ${YAGI_RUNTIME_SOURCES})
 target_link_libraries(yagi_runtime PUBLIC yagi_core PRIVATE SQLite::SQLite3
   nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS} yagi_warnings)
 
+# libedit (BSD licence) is the console's line editor.
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+
 file(GLOB YAGI_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(yagi ${YAGI_CLI_SOURCES})
 target_link_libraries(yagi PRIVATE yagi_runtime yagi_core Boost::program_options
-  nlohmann_json::nlohmann_json yagi_warnings)
+  nlohmann_json::nlohmann_json PkgConfig::LIBEDIT yagi_warnings)
 add_subdirectory(plugins/example)

@@ -10,6 +10,7 @@ packages=(
   libboost-dev libboost-program-options-dev doctest-dev
   clang-format python3
   libtomlplusplus-dev pre-commit python3-jsonschema
+  libedit-dev
 )
 missing=()
 for p in "${packages[@]}"; do

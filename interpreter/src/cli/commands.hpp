@@ -21,5 +21,6 @@ std::optional<int> parse_options(const std::string& command,
 int run_parse(const std::vector<std::string>& args);
 int run_check(const std::vector<std::string>& args);
 int run_run(const std::vector<std::string>& args);
+int run_console(const std::vector<std::string>& args);
 
 }  // namespace yagi::cli

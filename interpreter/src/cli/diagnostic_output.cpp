@@ -29,4 +29,21 @@ nlohmann::json to_json(const LocatedDiagnostic& d) {
           {"message", d.diagnostic->message}};
 }
 
+std::string where(const SourceManager& sources, const SourceRange& range) {
+  if (!range.valid()) return "?";
+  const Position p = sources.start_of(range);
+  return sources.file(range.file).path + ":" + std::to_string(p.line) + ":" +
+         std::to_string(p.column);
+}
+
+void print_failure(std::ostream& out, const SourceManager& sources,
+                   const runtime::Failure& failure) {
+  out << where(sources, failure.range) << ": run failed: " << failure.message << "\n";
+  for (const runtime::StackFrame& frame : failure.stack) {
+    out << "  in " << frame.description;
+    if (frame.call_site.valid()) out << ", called at " << where(sources, frame.call_site);
+    out << "\n";
+  }
+}
+
 }  // namespace yagi::cli

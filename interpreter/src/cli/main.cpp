@@ -15,6 +15,7 @@ void print_usage(std::ostream& out) {
          "commands:\n"
          "  check   report syntax and semantic errors of each program; exit 1 on errors\n"
          "  run     check a program, then execute it against a system interface\n"
+         "  console the interactive front-end: declare, run statements, query relations\n"
          "  parse   print the concrete syntax tree of each file; exit 1 on syntax errors\n"
          "\n"
          "Run 'yagi <command> --help' for the options of a command.\n";
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
     }
     if (command == "run") {
       return yagi::cli::run_run(args);
+    }
+    if (command == "console") {
+      return yagi::cli::run_console(args);
     }
     if (command == "parse") {
       return yagi::cli::run_parse(args);

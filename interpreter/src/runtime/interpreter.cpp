@@ -24,6 +24,11 @@ Outcome Interpreter::call(const std::string& name, const std::vector<Value>& arg
   return impl_->driver.call(name, arguments);
 }
 
+Outcome Interpreter::run_extension(const frontend::Program& program,
+                                   const sema::SemanticModel& model, size_t first_item) {
+  return impl_->driver.run_extension(program, model, first_item);
+}
+
 const State& Interpreter::state() const { return impl_->driver.state(); }
 
 std::string Interpreter::format_state() const {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include "effects.hpp"
 #include "search.hpp"
@@ -28,38 +29,95 @@ SourceRange range_of(const Kont& k) {
 
 OnlineDriver::OnlineDriver(const frontend::Program& program, const sema::SemanticModel& model,
                            SystemInterface& system, RunOptions options)
-    : program_(program),
+    : program_(&program),
       system_(system),
       options_(std::move(options)),
-      info_(program, model),
       random_(options_.seed),
       chooser_(options_.choice == ChoiceMode::kFirst ? static_cast<Chooser&>(first_)
                                                      : static_cast<Chooser&>(random_)) {
-  live_.state = State(info_.relations().size());
+  info_.emplace(program, model);
+  live_.state = State(info_->relations().size());
   live_.activations.emplace_back();  // the top level
 }
 
 void OnlineDriver::start() {
   start_time_ = std::chrono::steady_clock::now();
   steps_at_start_ = steps_;
-  if (started_) return;
-  started_ = true;
-  if (options_.store != nullptr) options_.store->declare(info_.schema());
+  const size_t relations = info_->relations().size();
+  if (options_.store == nullptr || declared_relations_ == relations) return;
+  // The first declaration empties the store; a later one (the program gained relations)
+  // recreates every table, so the relations that already have contents are written again.
+  const bool rewrite = declared_relations_.has_value();
+  options_.store->declare(info_->schema());
+  declared_relations_ = relations;
+  if (!rewrite) return;
+  std::vector<RelationIndex> filled;
+  for (RelationIndex i = 0; i < live_.state.size(); ++i) {
+    if (!live_.state.relation(i).empty()) filled.push_back(i);
+  }
+  options_.store->commit(live_.state, filled);
 }
 
-Outcome OnlineDriver::run() {
+Outcome OnlineDriver::run() { return run_items(0); }
+
+Outcome OnlineDriver::run_items(size_t first) {
   try {
     start();
   } catch (const std::exception& error) {
     return failed(ExecError(error.what(), {}), {});
   }
-  for (const ast::Item* item : program_.items) {
-    const auto* statement = std::get_if<ast::Statement>(&item->node);
+  const std::vector<const ast::Item*>& items = program_->items;
+  for (size_t i = first; i < items.size(); ++i) {
+    const auto* statement = std::get_if<ast::Statement>(&items[i]->node);
     if (statement == nullptr) continue;  // declarations take effect by being in the model
     Outcome outcome = execute(Kont::statement(*statement));
     if (!outcome.ok) return outcome;
   }
   return Outcome{};
+}
+
+namespace {
+
+bool same_columns(const RelationInfo& a, const RelationInfo& b) {
+  if (a.arity() != b.arity()) return false;
+  for (size_t i = 0; i < a.arity(); ++i) {
+    if (a.columns[i].any != b.columns[i].any || a.columns[i].values != b.columns[i].values) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Why `next` cannot take over the state laid out for `current`, or "" when it can: every
+/// relation of `current` must be declared at the same position, the same way, in `next`.
+std::string incompatibility(const ProgramInfo& current, const ProgramInfo& next) {
+  const auto& before = current.relations();
+  const auto& after = next.relations();
+  for (size_t i = 0; i < before.size(); ++i) {
+    if (i >= after.size()) return "the new program does not declare " + before[i].name();
+    if (after[i].name() != before[i].name() || after[i].decl->is_fact != before[i].decl->is_fact ||
+        !same_columns(after[i], before[i])) {
+      return "the new program declares " + after[i].name() + " where the current one declares " +
+             before[i].name() + ", or declares it differently";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+Outcome OnlineDriver::run_extension(const frontend::Program& program,
+                                    const sema::SemanticModel& model, size_t first_item) {
+  ProgramInfo next(program, model);
+  const std::string problem = incompatibility(*info_, next);
+  if (!problem.empty()) {
+    throw std::invalid_argument(
+        "cannot continue with a program that does not extend the current one: " + problem);
+  }
+  program_ = &program;
+  info_.emplace(std::move(next));
+  while (live_.state.size() < info_->relations().size()) live_.state.add_relation();
+  return run_items(first_item);
 }
 
 Outcome OnlineDriver::call(const std::string& name, const std::vector<Value>& arguments) {
@@ -69,8 +127,8 @@ Outcome OnlineDriver::call(const std::string& name, const std::vector<Value>& ar
     return failed(ExecError(error.what(), {}), {});
   }
   auto invocation = std::make_shared<Invocation>();
-  invocation->action = info_.model().action(name);
-  invocation->procedure = invocation->action ? nullptr : info_.model().procedure(name);
+  invocation->action = info_->model().action(name);
+  invocation->procedure = invocation->action ? nullptr : info_->model().procedure(name);
   invocation->arguments = arguments;
   if (invocation->action == nullptr && invocation->procedure == nullptr) {
     return failed(ExecError("\"" + name + "\" is not a declared action or procedure", {}), {});
@@ -100,7 +158,7 @@ Outcome OnlineDriver::execute(Kont first) {
       const SourceRange here = range_of(live_.kont.back());
       if (here.valid()) at = here;
       check_stop(at);  // also between steps: a runaway recursion takes no steps
-      const Transition transition = advance(info_, live_, chooser_, this, &log_);
+      const Transition transition = advance(*info_, live_, chooser_, this, &log_);
       if (transition.step) {
         process_events(steps_);
         commit();  // the store reflects the last completed step
@@ -183,7 +241,7 @@ void OnlineDriver::begin_search(Config& config, const ast::Statement& search) {
   limits.cancel = options_.cancel;
   limits.progress = options_.progress;
   const SourceRange at = search.keyword.valid() ? search.keyword : search.range;
-  Plan plan = find_plan(info_, std::move(start), limits, at);
+  Plan plan = find_plan(*info_, std::move(start), limits, at);
   search_states_ += plan.expanded;
   // Execute the plan online: the same body again, with the plan's decisions.
   replay_ = std::make_unique<ReplayChooser>(std::move(plan.steps));
@@ -214,7 +272,7 @@ void OnlineDriver::process_events(uint64_t step) {
 // all or nothing, so the state stays exactly as it was, and the run goes on (the robot's
 // report was bad, the program is not at fault).
 void OnlineDriver::process_event(const ExogenousEvent& event) {
-  const ast::EventDecl* decl = info_.model().event(event.name);
+  const ast::EventDecl* decl = info_->model().event(event.name);
   if (decl == nullptr) {
     warn("exogenous event \"" + event.name + "\" is not declared; dropped");
     return;
@@ -255,7 +313,7 @@ void OnlineDriver::process_event(const ExogenousEvent& event) {
   }
   Scope scope(frame, live_.globals);
   // Events are not part of any plan: their picks use the run's own choice mode.
-  EffectContext context{info_, live_.state, scope, chooser_.base(), &log_, options_.output};
+  EffectContext context{*info_, live_.state, scope, chooser_.base(), &log_, options_.output};
   const size_t mark = log_.mark();
   try {
     run_effect(decl->body, context);

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,13 @@ class OnlineDriver final : public World {
 
   Outcome run();
   Outcome call(const std::string& name, const std::vector<Value>& arguments);
+  /// Adopts a program that extends the current one (Interpreter::run_extension) and runs its
+  /// top-level statements from `first_item` on.
+  Outcome run_extension(const frontend::Program& program, const sema::SemanticModel& model,
+                        size_t first_item);
 
   const State& state() const { return live_.state; }
-  const ProgramInfo& info() const { return info_; }
+  const ProgramInfo& info() const { return *info_; }
   uint64_t steps() const { return steps_; }
   uint64_t search_states() const { return search_states_; }
   uint64_t seed() const { return options_.seed; }
@@ -42,9 +47,12 @@ class OnlineDriver final : public World {
   void end_search(const SourceRange& at) override;
 
  private:
-  /// Declares the store (once) and starts the clock and the step budget: each run() and each
-  /// call() is bounded on its own, so a console session's inputs stay independent.
+  /// Declares the store (again when the program gained relations) and starts the clock and the
+  /// step budget: each run(), call() and run_extension() is bounded on its own, so a console
+  /// session's inputs stay independent.
   void start();
+  /// Runs the top-level statements from items[first] on; stops at the first that fails.
+  Outcome run_items(size_t first);
   /// Runs `first` (a top-level statement or a call) until its continuation is done.
   Outcome execute(Kont first);
   Outcome failed(const ExecError& error, const SourceRange& fallback);
@@ -54,17 +62,18 @@ class OnlineDriver final : public World {
   void commit();
   void warn(const std::string& message) const;
 
-  const frontend::Program& program_;
+  const frontend::Program* program_;
   SystemInterface& system_;
   RunOptions options_;
-  ProgramInfo info_;
+  std::optional<ProgramInfo> info_;  // replaced by run_extension(); never empty
   FirstChooser first_;
   RandomChooser random_;
   OnlineChooser chooser_;
   std::unique_ptr<ReplayChooser> replay_;  // while a plan executes
   Config live_;
   ChangeLog log_;  // changes since the last commit to the store
-  bool started_ = false;
+  // Relations declared in the store; empty until the first declaration.
+  std::optional<size_t> declared_relations_;
   std::chrono::steady_clock::time_point start_time_;
   uint64_t steps_ = 0;
   uint64_t steps_at_start_ = 0;  // steps_ when the current run() or call() began

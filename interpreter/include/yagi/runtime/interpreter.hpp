@@ -93,6 +93,18 @@ class Interpreter {
   Outcome run();
   /// Calls a procedure (or an action) by name with argument values (used after run()).
   Outcome call(const std::string& name, const std::vector<Value>& arguments);
+  /// Continues with a program that extends the current one, as a console session does with
+  /// each input (spec 8.4: each input is independent): adopts `program` and `model` (checked
+  /// like the first; they must outlive the interpreter, the previous ones need not) and runs
+  /// only the top-level statements from `items[first_item]` on, stopping at the first that
+  /// fails. The state, the global variables, the step count and the choice generator carry
+  /// over; the limits apply to this call alone, like run() and call(). `program` must declare
+  /// every relation of the current program at the same position in the same way (as it does
+  /// when its text extends the current program's); the relations it adds start empty and are
+  /// added to the store. Otherwise it throws std::invalid_argument, and the interpreter goes
+  /// on with the current program as if the call had not been made.
+  Outcome run_extension(const frontend::Program& program, const sema::SemanticModel& model,
+                        size_t first_item);
 
   const State& state() const;
   /// Every relation, one line each, in declaration order, as a valid YAGI assignment with
