@@ -12,3 +12,8 @@ target_link_libraries(bench_lint PRIVATE yagi_lint yagi_core yagi_warnings)
 add_executable(bench_format format_bench.cpp)
 target_include_directories(bench_format PRIVATE ${PROJECT_SOURCE_DIR}/formatter/src)
 target_link_libraries(bench_format PRIVATE yagi_format yagi_core yagi_warnings)
+
+# Interpreter throughput: online actions/s, search states/s and memory per state
+# (bench/interpreter.sh; docs/benchmarks.md, "Interpreter").
+add_executable(bench_interpreter interpreter_bench.cpp)
+target_link_libraries(bench_interpreter PRIVATE yagi_runtime yagi_core yagi_warnings)
