@@ -2,29 +2,12 @@
 # End-to-end tests of `yagi check`: output formats, exit codes, and garbage input.
 # Usage: check_cli_test.sh YAGI_BINARY SOURCE_DIR
 set -uo pipefail
+. "$(dirname "$0")/../lib/harness.sh"
 yagi="$1"
 src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-
-ok() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
-
-# run NAME EXPECTED_EXIT ARGS... : runs yagi, keeps stdout/stderr in $out/$err
-run() {
-  local name="$1" expected="$2"
-  shift 2
-  timeout 60 "$yagi" "$@" >"$tmp/out" 2>"$tmp/err"
-  local status=$?
-  out="$(cat "$tmp/out")"
-  err="$(cat "$tmp/err")"
-  if [ "$status" -eq "$expected" ]; then ok; else fail "$name: exit $status, expected $expected; stderr: $err"; fi
-}
-contains() { # NAME HAYSTACK NEEDLE
-  if grep -qF -- "$3" <<<"$2"; then ok; else fail "$1: output lacks '$3'; got: $2"; fi
-}
+harness_setup
+# run NAME EXPECTED_EXIT ARGS... (tests/lib/harness.sh): runs yagi, stdout/stderr in $out/$err
+harness_cmd=("$yagi")
 
 # Every sample checks clean and prints nothing.
 mapfile -t samples < <(find "$src/samples" -name '*.y' | sort)
@@ -94,5 +77,4 @@ PY
 run "many syntax errors" 1 check "$tmp/big_errors.y"
 contains "many syntax errors" "$err" "more diagnostics not shown"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+harness_summary

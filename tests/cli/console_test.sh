@@ -4,30 +4,16 @@
 # terminal (console_pty_test.py).
 # Usage: console_test.sh YAGI_BINARY SOURCE_DIR
 set -uo pipefail
-yagi="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
+. "$(dirname "$0")/../lib/harness.sh"
+yagi="$(absolute "$1")"
 src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-
-ok() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
+harness_setup
 
 # session NAME EXPECTED_EXIT ARGS... <<<INPUT : runs `yagi console ARGS` in $tmp on stdin,
-# keeps stdout/stderr in $out/$err.
-session() {
-  local name="$1" expected="$2"
-  shift 2
-  (cd "$tmp" && timeout 60 "$yagi" console "$@" >"$tmp/out" 2>"$tmp/err")
-  local status=$?
-  out="$(cat "$tmp/out")"
-  err="$(cat "$tmp/err")"
-  if [ "$status" -eq "$expected" ]; then ok; else fail "$name: exit $status, expected $expected; stderr: $err"; fi
-}
-contains() { # NAME HAYSTACK NEEDLE
-  if grep -qF -- "$3" <<<"$2"; then ok; else fail "$1: output lacks '$3'; got: $2"; fi
-}
+# keeps stdout/stderr in $out/$err (harness_run of tests/lib/harness.sh).
+harness_cmd=("$yagi" console)
+harness_cwd="$tmp"
+session() { harness_run "$@"; }
 lacks() { # NAME HAYSTACK NEEDLE
   if grep -qF -- "$3" <<<"$2"; then fail "$1: output has '$3'; got: $2"; else ok; fi
 }
@@ -235,5 +221,4 @@ if python3 -c 'import pty' 2>/dev/null; then
   if python3 "$src/tests/cli/console_pty_test.py" "$yagi" "$tmp"; then ok; else fail "pty test"; fi
 fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+harness_summary

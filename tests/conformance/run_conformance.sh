@@ -3,12 +3,10 @@
 # compares final state (--print-state, ignoring whitespace), exit code, and signals (--trace).
 # Usage: run_conformance.sh YAGI_BINARY DIR
 set -uo pipefail
+. "$(dirname "$0")/../lib/harness.sh"
 yagi="$1"
 dir="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
+harness_setup
 if [ ! -d "$dir" ]; then
   echo "conformance folder $dir not found" >&2
   exit 1
@@ -56,5 +54,4 @@ for line in open(sys.argv[1]):
     sed 's/^/     stderr: /' "$tmp/err" | head -5
   fi
 done
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ] && [ "$passed" -gt 0 ]
+harness_summary && [ "$passed" -gt 0 ]

@@ -7,12 +7,10 @@
 #  3. with seeds 1..8: not all runs are alike (the program does depend on the seed).
 # Usage: seeds_test.sh YAGI_BINARY [PROGRAM]
 set -uo pipefail
+. "$(dirname "$0")/../lib/harness.sh"
 yagi="$1"
 program="${2:-$(cd "$(dirname "$0")" && pwd)/programs/seeds.y}"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
+harness_setup
 check() {   # check NAME CONDITION-RESULT(0/1) [DETAIL]
   if [ "$2" -eq 0 ]; then
     passed=$((passed + 1)); echo "ok   $1"
@@ -56,5 +54,4 @@ distinct="$(for seed in 1 2 3 4 5 6 7 8; do md5sum <"$tmp/s$seed.out"; done | so
 check "seeds 1..8 give different runs ($distinct distinct states)" "$([ "$distinct" -gt 1 ]; echo $?)"
 check "seed 7 again: same state as before" "$(cmp -s "$tmp/a.out" "$tmp/s7.out"; echo $?)"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+harness_summary

@@ -2,37 +2,20 @@
 # End-to-end tests of `yagi-fmt`: every option and every exit status.
 # Usage: fmt_cli_test.sh YAGI_FMT_BINARY SOURCE_DIR
 set -uo pipefail
+. "$(dirname "$0")/../lib/harness.sh"
 fmt="$1"
 src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-
-ok() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
+harness_setup
 
 # run NAME EXPECTED_EXIT ARGS... : runs yagi-fmt with no input, keeps stdout/stderr in $out/$err
-run() {
-  local name="$1" expected="$2"
-  shift 2
-  timeout 60 "$fmt" "$@" </dev/null >"$tmp/out" 2>"$tmp/err"
-  check_status "$name" "$expected" $?
-}
+harness_cmd=("$fmt")
+run() { harness_run "$@" </dev/null; }
 # run_in NAME EXPECTED_EXIT INPUT ARGS... : the same with INPUT on standard input
 run_in() {
   local name="$1" expected="$2" input="$3"
   shift 3
   printf '%s' "$input" | timeout 60 "$fmt" "$@" >"$tmp/out" 2>"$tmp/err"
   check_status "$name" "$expected" $?
-}
-check_status() {
-  out="$(cat "$tmp/out")"
-  err="$(cat "$tmp/err")"
-  if [ "$3" -eq "$2" ]; then ok; else fail "$1: exit $3, expected $2; stderr: $err"; fi
-}
-contains() { # NAME HAYSTACK NEEDLE
-  if grep -qF -- "$3" <<<"$2"; then ok; else fail "$1: output lacks '$3'; got: $2"; fi
 }
 same_file() { # NAME FILE EXPECTED_CONTENT (trailing line breaks aside)
   if [ "$(cat "$2")" = "$(printf '%s' "$3")" ]; then ok; else fail "$1: $2 is: $(cat "$2")"; fi
@@ -211,5 +194,4 @@ run "empty file" 0 --check "$tmp/empty.y"
 # --- the shipped samples are formatted -----------------------------------------------------
 run "samples" 0 --check "$src/samples"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+harness_summary

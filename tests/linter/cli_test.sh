@@ -6,28 +6,23 @@
 #
 # Usage: cli_test.sh YAGI_LINT SOURCE_DIR [YAGI]
 set -uo pipefail
-absolute() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
+. "$(dirname "$0")/../lib/harness.sh"
 lint="$(absolute "$1")"
 src="$(cd "$2" && pwd)"
 yagi="${3:+$(absolute "$3")}"
 fixtures="$src/tests/fixtures/lint"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
+harness_setup
 
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
 # expect_status WANT CMD...: runs CMD, output in $tmp/out and $tmp/err.
 expect_status() {
   local want="$1"
   shift
   "$@" >"$tmp/out" 2>"$tmp/err"
   local got=$?
-  if [ "$got" -eq "$want" ]; then ok; else bad "exit $got, expected $want: $*"; cat "$tmp/out" "$tmp/err"; fi
+  if [ "$got" -eq "$want" ]; then ok; else fail "exit $got, expected $want: $*"; cat "$tmp/out" "$tmp/err"; fi
 }
 expect_grep() {  # expect_grep PATTERN FILE
-  if grep -qE -- "$1" "$2"; then ok; else bad "no match for '$1' in $2:"; cat "$2"; fi
+  if grep -qE -- "$1" "$2"; then ok; else fail "no match for '$1' in $2:"; cat "$2"; fi
 }
 
 cd "$tmp"
@@ -63,7 +58,7 @@ lint = json.load(open(sys.argv[1])); check = json.load(open(sys.argv[2]))
 assert [{k: v for k, v in o.items() if k not in ("rule", "fix")} for o in lint] == check, (lint, check)
 assert all(o["rule"] == "undeclared-relation" and o["fix"] is None for o in lint)
 PY
-  then ok; else bad "JSON objects differ from yagi check's"; fi
+  then ok; else fail "JSON objects differ from yagi check's"; fi
 fi
 cp "$fixtures/fix/binders.y" binders.y
 expect_status 0 "$lint" --format json binders.y
@@ -74,7 +69,7 @@ fixes = [o["fix"] for o in found if o["code"] == "L306"]
 assert len(fixes) == 3 and all(f["applicability"] == "safe" for f in fixes), found
 assert fixes[0]["edits"] == [{"line": 5, "column": 14, "endLine": 5, "endColumn": 16, "newText": "_"}], fixes[0]
 PY
-then ok; else bad "JSON fix objects"; fi
+then ok; else fail "JSON fix objects"; fi
 
 # --- SARIF --------------------------------------------------------------------------------
 expect_status 1 "$lint" --format sarif core_error.y "$fixtures/L105-duplicate-domain-value.y"
@@ -95,10 +90,10 @@ levels = {r["ruleId"]: r["level"] for r in run["results"]}
 assert levels["E020"] == "error" and levels["L105"] == "warning", levels
 assert any("fixes" in r for r in run["results"])
 PY
-  then ok; else bad "SARIF does not validate"; fi
+  then ok; else fail "SARIF does not validate"; fi
 else
   echo "note: python3-jsonschema not installed; SARIF checked for JSON only"
-  python3 -m json.tool out.sarif >/dev/null && ok || bad "SARIF is not JSON"
+  python3 -m json.tool out.sarif >/dev/null && ok || fail "SARIF is not JSON"
 fi
 
 # --- GitHub annotations and statistics -----------------------------------------------------
@@ -114,16 +109,16 @@ cp "$fixtures/fix/empty_statements.y" fixme.y
 expect_status 1 "$lint" --diff fixme.y
 expect_grep "^-flip\(\);;$" "$tmp/out"
 expect_grep "^\+flip\(\);$" "$tmp/out"
-cmp -s fixme.y "$fixtures/fix/empty_statements.y" && ok || bad "--diff changed the file"
+cmp -s fixme.y "$fixtures/fix/empty_statements.y" && ok || fail "--diff changed the file"
 expect_status 0 "$lint" --fix fixme.y
-cmp -s fixme.y "$fixtures/fix/empty_statements.fixed.y" && ok || bad "--fix result differs"
+cmp -s fixme.y "$fixtures/fix/empty_statements.fixed.y" && ok || fail "--fix result differs"
 expect_grep "fixed 3 findings in 1 file" "$tmp/err"
 expect_status 0 "$lint" --diff fixme.y                           # nothing left to fix
 cp "$fixtures/fix/unsafe.y" unsafe.y
 expect_status 0 "$lint" --fix unsafe.y
-cmp -s unsafe.y "$fixtures/fix/unsafe.fixed.y" && ok || bad "--fix applied an unsafe fix"
+cmp -s unsafe.y "$fixtures/fix/unsafe.fixed.y" && ok || fail "--fix applied an unsafe fix"
 expect_status 0 "$lint" --fix --unsafe-fixes unsafe.y
-cmp -s unsafe.y "$fixtures/fix/unsafe.unsafe.y" && ok || bad "--unsafe-fixes result differs"
+cmp -s unsafe.y "$fixtures/fix/unsafe.unsafe.y" && ok || fail "--unsafe-fixes result differs"
 expect_status 2 "$lint" --fix --diff unsafe.y
 
 # --- directories: *.y and *.yagi, .gitignore, exclude --------------------------------------
@@ -141,7 +136,7 @@ expect_status 0 "$lint" proj
 expect_grep "^proj/a.y:1:8: warning" "$tmp/out"
 expect_grep "^proj/sub/d.yagi:1:8:" "$tmp/out"
 expect_grep "^proj/keep/k.skip.y:1:8:" "$tmp/out"
-if grep -qE "b.y|c.skip.y|e.txt|f.y" "$tmp/out"; then bad "ignored files were linted"; cat "$tmp/out"; else ok; fi
+if grep -qE "b.y|c.skip.y|e.txt|f.y" "$tmp/out"; then fail "ignored files were linted"; cat "$tmp/out"; else ok; fi
 expect_status 0 "$lint" proj/build/out/f.y                           # named: linted
 expect_grep "f.y:1:8" "$tmp/out"
 expect_status 0 "$lint" --force-exclude proj/build/out/f.y
@@ -158,7 +153,7 @@ unused-relation = "error"
 TOML
 expect_status 1 "$lint" conf/lib/l.y
 expect_grep "l.y:1:8: error: .*L301" "$tmp/out"
-if grep -q L302 "$tmp/out"; then bad "per-file-ignores did not apply"; else ok; fi
+if grep -q L302 "$tmp/out"; then fail "per-file-ignores did not apply"; else ok; fi
 printf 'select = ["L3"]\n\n[severity]\nunused-actoin = "warning"\n' >conf/yagi-lint.toml
 expect_status 2 "$lint" conf/lib/l.y
 expect_grep "conf/yagi-lint.toml:4:1: unknown rule unused-actoin" "$tmp/err"
@@ -189,8 +184,7 @@ printf '@include "lib.y";\na();\n' >shared/one.y
 printf '@include "lib.y";\nb();\n' >shared/two.y
 expect_status 0 "$lint" shared
 expect_grep "lib.y:7:8: warning: action \`never\`" "$tmp/out"
-if grep -qE "action \`(a|b)\`" "$tmp/out"; then bad "a or b reported unused"; cat "$tmp/out"; else ok; fi
+if grep -qE "action \`(a|b)\`" "$tmp/out"; then fail "a or b reported unused"; cat "$tmp/out"; else ok; fi
 expect_grep "^Found 1 finding " "$tmp/out"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+harness_summary

@@ -14,12 +14,10 @@
 #
 # Usage: run_samples.sh YAGI_BINARY SOURCE_DIR
 set -uo pipefail
+. "$(dirname "$0")/../lib/harness.sh"
 yagi="$1"
 src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
+harness_setup
 if [ ! -d "$src/samples" ]; then
   echo "no samples folder in $src" >&2
   exit 1
@@ -141,5 +139,4 @@ for sample in "${programs[@]}"; do
     fi
   done
 done
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ] && [ "$passed" -gt 0 ]
+harness_summary && [ "$passed" -gt 0 ]
