@@ -5,6 +5,7 @@
 
 #include "lookup.hpp"
 #include "tuple_context.hpp"
+#include "yagi/syntax/keywords.hpp"
 
 namespace yagi::lsp {
 namespace {
@@ -16,39 +17,6 @@ constexpr int kVariable = 6;
 constexpr int kKeyword = 14;
 constexpr int kConstant = 21;
 constexpr int kSnippetFormat = 2;
-
-constexpr std::string_view kKeywords[] = {"fluent",
-                                          "fact",
-                                          "String",
-                                          "action",
-                                          "external",
-                                          "precondition",
-                                          "effect",
-                                          "signal",
-                                          "end",
-                                          "proc",
-                                          "exogenous-event",
-                                          "if",
-                                          "then",
-                                          "else",
-                                          "while",
-                                          "do",
-                                          "foreach",
-                                          "in",
-                                          "pick",
-                                          "from",
-                                          "such",
-                                          "choose",
-                                          "or",
-                                          "search",
-                                          "test",
-                                          "not",
-                                          "exists",
-                                          "all",
-                                          "implies",
-                                          "and",
-                                          "true",
-                                          "false"};
 
 std::string snippet(const std::string& name, const std::vector<ast::Variable>& parameters) {
   std::string out = name + "(";
@@ -108,7 +76,8 @@ std::optional<json> domain_values(const Analysis& analysis, uint32_t offset, Enc
 json completion(const Analysis& analysis, uint32_t offset, Encoding encoding) {
   if (std::optional<json> values = domain_values(analysis, offset, encoding)) return *values;
   json items = json::array();
-  for (std::string_view k : kKeywords) {
+  for (std::string_view k : syntax::keywords()) {
+    if (k == "sense") continue;  // parsed for old files, never offered: it is unsupported
     items.push_back({{"label", std::string(k)}, {"kind", kKeyword}});
   }
   const sema::SemanticModel& model = analysis.model;

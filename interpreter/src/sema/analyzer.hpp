@@ -51,9 +51,6 @@ void check_search_blocks(Analysis& analysis);
 /// The arity of a set expression if it is known statically (`{}` has any arity: nullopt).
 std::optional<size_t> set_arity(const Analysis& analysis, const ast::SetExpr& set);
 
-/// `name` is a reserved keyword of the language (spec 1).
-bool is_keyword(std::string_view name);
-
 /// "a" or "an", for the noun that follows.
 std::string article(std::string_view noun);
 

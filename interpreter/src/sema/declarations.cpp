@@ -5,45 +5,11 @@
 #include <set>
 
 #include "analyzer.hpp"
+#include "yagi/syntax/keywords.hpp"
 
 namespace yagi::sema {
 
 namespace {
-
-// Spec 1. `for` (as in `end for`) is not reserved there, so it is not reserved here.
-constexpr std::string_view kKeywords[] = {"fluent",
-                                          "fact",
-                                          "String",
-                                          "action",
-                                          "external",
-                                          "precondition",
-                                          "effect",
-                                          "signal",
-                                          "end",
-                                          "proc",
-                                          "exogenous-event",
-                                          "sense",
-                                          "if",
-                                          "then",
-                                          "else",
-                                          "while",
-                                          "do",
-                                          "foreach",
-                                          "in",
-                                          "pick",
-                                          "from",
-                                          "such",
-                                          "choose",
-                                          "or",
-                                          "search",
-                                          "test",
-                                          "not",
-                                          "exists",
-                                          "all",
-                                          "implies",
-                                          "and",
-                                          "true",
-                                          "false"};
 
 class DeclarationCollector {
  public:
@@ -107,7 +73,7 @@ class DeclarationCollector {
   bool declare(std::unordered_map<std::string, const ast::Name*>& names, const ast::Name& name,
                ast::NodeId, const char* what) {
     if (name.text.empty()) return false;  // an erroneous parse
-    if (is_keyword(name.text)) {
+    if (syntax::is_keyword(name.text)) {
       a_.report(Code::kReservedName, name.range,
                 quoted(name.text) + " is a keyword and cannot name " + article(what) + " " + what);
       return false;
@@ -156,14 +122,6 @@ std::string article(std::string_view noun) {
   return noun.empty() || std::string_view("aeiou").find(noun.front()) == std::string_view::npos
              ? "a"
              : "an";
-}
-
-bool is_keyword(std::string_view name) {
-  if (name.empty()) return false;
-  for (std::string_view keyword : kKeywords) {
-    if (keyword == name) return true;
-  }
-  return false;
 }
 
 std::string quoted(std::string_view text) { return "`" + std::string(text) + "`"; }

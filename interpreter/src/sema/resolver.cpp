@@ -16,6 +16,7 @@
 #include <set>
 
 #include "analyzer.hpp"
+#include "yagi/syntax/keywords.hpp"
 
 namespace yagi::sema {
 
@@ -242,7 +243,7 @@ class Resolver {
   }
 
   void resolve_call(const ast::Statement& s) {
-    if (s.name.text.empty() || is_keyword(s.name.text)) return;
+    if (s.name.text.empty() || syntax::is_keyword(s.name.text)) return;
     const ast::ActionDecl* action = a_.model.action(s.name.text);
     const ast::ProcDecl* procedure = a_.model.procedure(s.name.text);
     if (action == nullptr && procedure == nullptr) {
@@ -485,7 +486,7 @@ class Resolver {
 
   const ast::RelationDecl* resolve_relation(const ast::Name& name) {
     // A keyword here is the debris of a syntax error, which is reported already.
-    if (name.text.empty() || is_keyword(name.text)) return nullptr;
+    if (name.text.empty() || syntax::is_keyword(name.text)) return nullptr;
     const ast::RelationDecl* decl = a_.model.relation(name.text);
     if (decl == nullptr) {
       std::string message = quoted(name.text) + " is not a declared fluent or fact";

@@ -1,5 +1,7 @@
 #include "yagi/syntax/syntax_diagnostics.hpp"
 
+#include "yagi/syntax/keywords.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -43,27 +45,10 @@ struct Finding {
 
 // ------------------------------------------------------------------ words and text
 
-// The reserved words of spec section 1, separated by single spaces (one string, so the list
-// stays as compact as the spec's).
-constexpr std::string_view kKeywords =
-    "fluent fact String action external precondition effect signal end proc exogenous-event "
-    "sense if then else while do foreach in pick from such choose or search test not exists all "
-    "implies and true false";
-
 // Calls `visit` with each keyword.
 template <typename Visit>
 void for_each_keyword(Visit visit) {
-  for (size_t at = 0; at < kKeywords.size();) {
-    const size_t end = std::min(kKeywords.find(' ', at), kKeywords.size());
-    visit(kKeywords.substr(at, end - at));
-    at = end + 1;
-  }
-}
-
-bool is_keyword(std::string_view word) {
-  bool found = false;
-  for_each_keyword([&](std::string_view keyword) { found = found || keyword == word; });
-  return found;
+  for (std::string_view keyword : keywords()) visit(keyword);
 }
 
 // Each construct closed by `end KEYWORD`, with the node type that represents it.
