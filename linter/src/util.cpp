@@ -4,25 +4,6 @@ namespace yagi::lint {
 
 std::string quoted(std::string_view text) { return "`" + std::string(text) + "`"; }
 
-std::string domain_text(const ast::Domain& domain) {
-  if (domain.is_string) return "String";
-  std::string text = "{";
-  for (size_t i = 0; i < domain.values.size() && i < 6; ++i) {
-    if (i > 0) text += ", ";
-    text += "\"" + domain.values[i].text + "\"";
-  }
-  if (domain.values.size() > 6) text += ", … (" + std::to_string(domain.values.size()) + " values)";
-  return text + "}";
-}
-
-bool domain_contains(const ast::Domain& domain, std::string_view value) {
-  if (domain.is_string) return true;
-  for (const ast::DomainValue& v : domain.values) {
-    if (v.text == value) return true;
-  }
-  return false;
-}
-
 SourceRange deletion_range(const frontend::Program& program, SourceRange range) {
   const std::string& text = program.sources.file(range.file).text;
   uint32_t begin = range.bytes.begin;

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "yagi/ast/ast.hpp"
+#include "yagi/ast/domain.hpp"
 #include "yagi/frontend/program.hpp"
 #include "yagi/sema/model.hpp"
 
@@ -15,10 +16,9 @@ namespace yagi::lint {
 /// "`text`": how messages quote source text.
 std::string quoted(std::string_view text);
 
-/// `{"a", "b", … (26 values)}`: a column's domain as messages show it.
-std::string domain_text(const ast::Domain& domain);
-
-bool domain_contains(const ast::Domain& domain, std::string_view value);
+// A column's domain as messages show it, and membership: the core's, shared with the checker.
+using ast::domain_contains;
+using ast::domain_text;
 
 /// The range to delete to remove `range` from its file: the whole line (with its line break)
 /// when nothing else but whitespace stands on it, else `range` plus the spaces before it.

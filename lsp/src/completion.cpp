@@ -5,6 +5,7 @@
 
 #include "lookup.hpp"
 #include "tuple_context.hpp"
+#include "yagi/ast/domain.hpp"
 #include "yagi/syntax/keywords.hpp"
 
 namespace yagi::lsp {
@@ -99,7 +100,7 @@ json completion(const Analysis& analysis, uint32_t offset, Encoding encoding) {
       case sema::SymbolKind::kFact:
         if (const ast::RelationDecl* r = model.relation(s.name)) {
           std::string detail = (r->is_fact ? "fact " : "fluent ") + s.name;
-          for (const ast::Domain& d : r->columns) detail += "[" + domain_text(d, 4) + "]";
+          for (const ast::Domain& d : r->columns) detail += "[" + ast::domain_text(d, 4) + "]";
           items.push_back({{"label", s.name},
                            {"kind", r->is_fact ? kConstant : kVariable},
                            {"detail", detail},

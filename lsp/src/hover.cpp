@@ -1,9 +1,13 @@
 #include "hover.hpp"
 
 #include "lookup.hpp"
+#include "yagi/ast/domain.hpp"
 
 namespace yagi::lsp {
 namespace {
+
+// Hovers have room for more of a domain than one-line messages.
+constexpr size_t kHoverDomainValues = 12;
 
 std::string parameter_list(const std::vector<ast::Variable>& parameters) {
   std::string out = "(";
@@ -23,7 +27,8 @@ std::string with_doc(std::string text, const std::string& doc) {
 
 std::string relation_hover(const ast::RelationDecl& decl) {
   std::string signature = std::string(decl.is_fact ? "fact " : "fluent ") + decl.name.text;
-  for (const ast::Domain& column : decl.columns) signature += "[" + domain_text(column) + "]";
+  for (const ast::Domain& column : decl.columns)
+    signature += "[" + ast::domain_text(column, kHoverDomainValues) + "]";
   std::string text = code_block(signature);
   for (size_t i = 0; i < decl.columns.size(); ++i) {
     const ast::Domain& column = decl.columns[i];

@@ -22,18 +22,4 @@ SourceRange item_range(const ast::Item& item) {
   return std::visit([](const auto& node) { return node.range; }, item.node);
 }
 
-std::string domain_text(const ast::Domain& domain, size_t max_values) {
-  if (domain.is_string) return "String";
-  std::string out = "{";
-  for (size_t i = 0; i < domain.values.size(); ++i) {
-    if (i == max_values) {
-      out += ", … (" + std::to_string(domain.values.size()) + " values)";
-      break;
-    }
-    if (i > 0) out += ", ";
-    out += "\"" + domain.values[i].text + "\"";
-  }
-  return out + "}";
-}
-
 }  // namespace yagi::lsp

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "analysis.hpp"
+#include "yagi/ast/domain.hpp"
 
 namespace yagi::lsp {
 
@@ -22,8 +23,5 @@ std::optional<OccurrenceAt> occurrence_at(const Analysis& analysis, uint32_t off
 
 /// The range of a top-level item.
 SourceRange item_range(const ast::Item& item);
-
-/// `{"a", "b"}` or `String`.
-std::string domain_text(const ast::Domain& domain, size_t max_values = 12);
 
 }  // namespace yagi::lsp

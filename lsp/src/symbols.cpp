@@ -1,6 +1,7 @@
 #include "symbols.hpp"
 
 #include "lookup.hpp"
+#include "yagi/ast/domain.hpp"
 
 namespace yagi::lsp {
 namespace {
@@ -50,7 +51,7 @@ json document_symbols(const Analysis& analysis, Encoding encoding) {
                         r->is_fact ? kConstant : kVariable, r->range.bytes, r->name.range.bytes);
       for (size_t i = 0; i < r->columns.size(); ++i) {
         s["children"].push_back(b.symbol("column " + std::to_string(i + 1),
-                                         domain_text(r->columns[i], 5), kField,
+                                         ast::domain_text(r->columns[i], 5), kField,
                                          r->columns[i].range.bytes, r->columns[i].range.bytes));
       }
       out.push_back(std::move(s));

@@ -16,6 +16,7 @@
 #include <set>
 
 #include "analyzer.hpp"
+#include "yagi/ast/domain.hpp"
 #include "yagi/syntax/keywords.hpp"
 
 namespace yagi::sema {
@@ -34,24 +35,6 @@ void collect_assigned(const ast::Statement& s, std::set<std::string>& out) {
 
 void collect_assigned(const ast::Block& block, std::set<std::string>& out) {
   for (const ast::Statement& s : block.statements) collect_assigned(s, out);
-}
-
-std::string column_domain_text(const ast::Domain& domain) {
-  std::string text = "{";
-  for (size_t i = 0; i < domain.values.size() && i < 6; ++i) {
-    if (i > 0) text += ", ";
-    text += "\"" + domain.values[i].text + "\"";
-  }
-  if (domain.values.size() > 6) text += ", … (" + std::to_string(domain.values.size()) + " values)";
-  return text + "}";
-}
-
-bool domain_contains(const ast::Domain& domain, const std::string& value) {
-  if (domain.is_string) return true;
-  for (const ast::DomainValue& v : domain.values) {
-    if (v.text == value) return true;
-  }
-  return false;
 }
 
 class Resolver {
@@ -326,11 +309,11 @@ class Resolver {
                       " of " + quoted(target.name.text) +
                       ", but that column's domain is `String` (unbounded)");
       } else if (added && atom.kind == ast::Atom::Kind::kString &&
-                 !domain_contains(domain, atom.text)) {
+                 !ast::domain_contains(domain, atom.text)) {
         Diagnostic& d = a_.report(Code::kDomainViolation, atom.range,
                                   "\"" + atom.text + "\" is not in the domain of column " +
                                       std::to_string(column + 1) + " of " +
-                                      quoted(target.name.text) + " " + column_domain_text(domain) +
+                                      quoted(target.name.text) + " " + ast::domain_text(domain) +
                                       "; the assignment would fail with a domain error");
         d.related.push_back({domain.range, "domain declared here"});
       }
@@ -433,11 +416,11 @@ class Resolver {
     for (size_t column = 0; column < pattern.elements.size(); ++column) {
       const ast::Atom& atom = pattern.elements[column];
       const ast::Domain& domain = relation->columns[column];
-      if (atom.kind == ast::Atom::Kind::kString && !domain_contains(domain, atom.text)) {
+      if (atom.kind == ast::Atom::Kind::kString && !ast::domain_contains(domain, atom.text)) {
         a_.report(Code::kPatternOutsideDomain, atom.range,
                   "\"" + atom.text + "\" is not in the domain of column " +
                       std::to_string(column + 1) + " of " + quoted(relation->name.text) + " " +
-                      column_domain_text(domain) + ", so this pattern never matches");
+                      ast::domain_text(domain) + ", so this pattern never matches");
       }
     }
   }
