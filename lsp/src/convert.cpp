@@ -8,9 +8,13 @@ json to_position(Position position) {
   return json{{"line", position.line}, {"character", position.column}};
 }
 
+json to_range(const LineIndex& lines, std::string_view text, ByteRange range, Encoding encoding) {
+  return json{{"start", to_position(lines.position(text, range.begin, encoding))},
+              {"end", to_position(lines.position(text, range.end, encoding))}};
+}
+
 json to_range(const SourceFile& file, ByteRange range, Encoding encoding) {
-  return json{{"start", to_position(file.position(range.begin, encoding))},
-              {"end", to_position(file.position(range.end, encoding))}};
+  return to_range(file.lines, file.text, range, encoding);
 }
 
 json to_location(const frontend::Program& program, const SourceRange& range, Encoding encoding) {

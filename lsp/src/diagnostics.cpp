@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include "uri.hpp"
+#include "yagi/diagnostics/codes.hpp"
+#include "yagi/syntax/syntax_diagnostics.hpp"
 
 namespace yagi::lsp {
 namespace {
@@ -46,18 +48,36 @@ std::string default_docs_base() {
   return {};
 }
 
-json to_lsp_diagnostics(const Analysis& analysis, const DocsLinks& links, Encoding encoding) {
-  json out = json::array();
+namespace {
+
+std::string core_code_name(const std::string& code) {
+  for (const CodeInfo& info : all_codes()) {
+    if (info.code == code) return std::string(info.name);
+  }
+  return code;
+}
+
+json base_item(const Diagnostic& d, const std::string& name, const SourceFile& source,
+               const DocsLinks& links, Encoding encoding) {
+  json item{{"range", to_range(source, d.range.bytes, encoding)},
+            {"severity", lsp_severity(d.severity)},
+            {"code", d.code},
+            {"source", "yagi"},
+            {"message", d.message}};
+  const std::string href = links.href(d.code, name);
+  if (!href.empty()) item["codeDescription"] = {{"href", href}};
+  return item;
+}
+
+}  // namespace
+
+std::vector<LspDiagnostic> lsp_diagnostics(const Analysis& analysis, const DocsLinks& links,
+                                           Encoding encoding) {
+  std::vector<LspDiagnostic> out;
   const SourceFile& source = analysis.source();
   auto add = [&](const Diagnostic& d, const std::string& name) {
     if (d.range.file != analysis.file) return;
-    json item{{"range", to_range(source, d.range.bytes, encoding)},
-              {"severity", lsp_severity(d.severity)},
-              {"code", d.code},
-              {"source", "yagi"},
-              {"message", d.message}};
-    const std::string href = links.href(d.code, name);
-    if (!href.empty()) item["codeDescription"] = {{"href", href}};
+    json item = base_item(d, name, source, links, encoding);
     if (!d.related.empty()) {
       json related = json::array();
       for (const RelatedLocation& r : d.related) {
@@ -67,11 +87,46 @@ json to_lsp_diagnostics(const Analysis& analysis, const DocsLinks& links, Encodi
       }
       item["relatedInformation"] = std::move(related);
     }
-    out.push_back(std::move(item));
+    out.push_back({d.range.bytes, is_syntax_code(d.code), std::move(item)});
   };
   if (!analysis.program.loaded) return out;
   for (const lint::Finding& f : analysis.lint.findings) add(f.diagnostic, f.rule);
   return out;
+}
+
+std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const DocsLinks& links,
+                                              Encoding encoding) {
+  const SourceFile source{0, document.path(), document.text(), document.lines()};
+  DiagnosticList found;
+  syntax::syntax_diagnostics(document.tree(), source, found);
+  std::vector<LspDiagnostic> out;
+  for (const Diagnostic& d : found.all()) {
+    out.push_back(
+        {d.range.bytes, true, base_item(d, core_code_name(d.code), source, links, encoding)});
+  }
+  return out;
+}
+
+json to_json(const std::vector<LspDiagnostic>& diagnostics) {
+  json out = json::array();
+  for (const LspDiagnostic& d : diagnostics) out.push_back(d.item);
+  return out;
+}
+
+json to_lsp_diagnostics(const Analysis& analysis, const DocsLinks& links, Encoding encoding) {
+  return to_json(lsp_diagnostics(analysis, links, encoding));
+}
+
+std::optional<ByteRange> shift_through(ByteRange range, const ByteEdit& edit) {
+  if (range.end < edit.begin || (range.end == edit.begin && range.begin < range.end)) {
+    return range;  // wholly before the edit
+  }
+  if (range.begin >= edit.old_end && !(range.begin == edit.begin && range.end == edit.begin)) {
+    const int64_t delta = int64_t(edit.new_end) - int64_t(edit.old_end);
+    return ByteRange{static_cast<uint32_t>(range.begin + delta),
+                     static_cast<uint32_t>(range.end + delta)};
+  }
+  return std::nullopt;
 }
 
 }  // namespace yagi::lsp

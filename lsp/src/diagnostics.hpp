@@ -2,7 +2,9 @@
 
 // The findings of an analysis (syntax, `yagi check`, lint) as LSP diagnostics of one file.
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "analysis.hpp"
 #include "convert.hpp"
@@ -16,8 +18,28 @@ struct DocsLinks {
   std::string href(const std::string& code, const std::string& name) const;
 };
 
-/// The diagnostics array for the document of `analysis`.
+/// One published diagnostic: its LSP form and where it lies in the document's bytes (so it
+/// can follow later edits while the next analysis is pending).
+struct LspDiagnostic {
+  ByteRange bytes;
+  bool syntax = false;  // from the parser (E001–E005), not from resolution or the linter
+  json item;
+};
+
+/// The diagnostics of the document of `analysis`: syntax, `yagi check` and lint findings.
+std::vector<LspDiagnostic> lsp_diagnostics(const Analysis& analysis, const DocsLinks& links,
+                                           Encoding encoding);
+/// The syntax diagnostics of `document`'s current tree alone (cheap: no loading or analysis).
+std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const DocsLinks& links,
+                                              Encoding encoding);
+/// The `diagnostics` array of a publishDiagnostics notification.
+json to_json(const std::vector<LspDiagnostic>& diagnostics);
+/// Shorthand: to_json(lsp_diagnostics(...)).
 json to_lsp_diagnostics(const Analysis& analysis, const DocsLinks& links, Encoding encoding);
+
+/// Where `range` lies after `edit`: shifted when it is behind the edit, unchanged before it,
+/// nullopt when the edit touches it (the finding may no longer hold).
+std::optional<ByteRange> shift_through(ByteRange range, const ByteEdit& edit);
 
 /// The default documentation base: the repository's docs/ as a file:// URI when the source
 /// tree is present, else empty.

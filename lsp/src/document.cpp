@@ -31,13 +31,13 @@ Document::Document(std::string uri, std::string path, int version, std::string t
       tree_(syntax::SyntaxTree::parse(std::move(text))),
       lines_(tree_.text()) {}
 
-void Document::apply_change(const std::optional<TextRange>& range, const std::string& text,
-                            Encoding encoding) {
+std::optional<ByteEdit> Document::apply_change(const std::optional<TextRange>& range,
+                                               const std::string& text, Encoding encoding) {
   const std::string& old_text = tree_.text();
   if (!range) {
     tree_ = syntax::SyntaxTree::parse(text);
     lines_ = LineIndex(tree_.text());
-    return;
+    return std::nullopt;
   }
   uint32_t begin = lines_.offset(old_text, range->start, encoding);
   uint32_t end = lines_.offset(old_text, range->end, encoding);
@@ -53,6 +53,7 @@ void Document::apply_change(const std::optional<TextRange>& range, const std::st
   ts_tree_edit(tree_.raw(), &edit);
   tree_ = syntax::SyntaxTree::reparse(tree_, std::move(new_text));
   lines_ = LineIndex(tree_.text());
+  return ByteEdit{edit.start_byte, edit.old_end_byte, edit.new_end_byte};
 }
 
 }  // namespace yagi::lsp

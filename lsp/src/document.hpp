@@ -16,14 +16,21 @@ struct TextRange {
   Position end;
 };
 
+/// An edit of a document's bytes: [begin, old_end) became [begin, new_end).
+struct ByteEdit {
+  uint32_t begin = 0;
+  uint32_t old_end = 0;
+  uint32_t new_end = 0;
+};
+
 class Document {
  public:
   Document(std::string uri, std::string path, int version, std::string text);
 
   /// Replaces `range` (or everything when it is absent) with `text`; positions are in
-  /// `encoding` units.
-  void apply_change(const std::optional<TextRange>& range, const std::string& text,
-                    Encoding encoding);
+  /// `encoding` units. Returns the edit in bytes, or nullopt when the whole text was replaced.
+  std::optional<ByteEdit> apply_change(const std::optional<TextRange>& range,
+                                       const std::string& text, Encoding encoding);
 
   const std::string& uri() const { return uri_; }
   const std::string& path() const { return path_; }

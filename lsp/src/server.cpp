@@ -1,5 +1,7 @@
 #include "server.hpp"
 
+#include <algorithm>
+
 #include "completion.hpp"
 #include "folding.hpp"
 #include "formatting.hpp"
@@ -86,6 +88,10 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
     links_.base = options["docsBaseUrl"].get<std::string>();
     if (!links_.base.empty() && links_.base.back() != '/') links_.base += '/';
   }
+  if (options.is_object() && options.contains("diagnosticsDelay")) {
+    diagnostics_delay_ = std::chrono::milliseconds(
+        std::clamp<int64_t>(options["diagnosticsDelay"].get<int64_t>(), 0, 10000));
+  }
   return json{{"textDocumentSync", {{"openClose", true}, {"change", 2}}},
               {"hoverProvider", true},
               {"definitionProvider", true},
@@ -121,22 +127,60 @@ void Server::did_open(const json& params) {
 
 void Server::did_change(const json& params) {
   Document& doc = document(params);
+  std::vector<LspDiagnostic>& stale = published_[doc.uri()];
   for (const json& change : params.at("contentChanges")) {
     std::optional<TextRange> range;
     if (change.contains("range")) {
       range = TextRange{from_position(change["range"].at("start")),
                         from_position(change["range"].at("end"))};
     }
-    doc.apply_change(range, change.at("text").get<std::string>(), encoding_);
+    const std::optional<ByteEdit> edit =
+        doc.apply_change(range, change.at("text").get<std::string>(), encoding_);
+    std::vector<LspDiagnostic> kept;
+    for (LspDiagnostic& d : stale) {
+      if (!edit) break;  // the whole text was replaced: nothing old still applies
+      if (const std::optional<ByteRange> moved = shift_through(d.bytes, *edit)) {
+        d.bytes = *moved;
+        kept.push_back(std::move(d));
+      }
+    }
+    stale = std::move(kept);
   }
   doc.set_version(text_document(params).value("version", doc.version()));
   workspace_.changed();
-  publish(doc);
-  publish_dependents(doc.path());
+  if (diagnostics_delay_.count() > 0) publish_syntax_now(doc);
+  schedule_publish(doc);
+  for (Document* other : workspace_.dependents(doc.path())) schedule_publish(*other);
 }
 
 void Server::publish_dependents(const std::string& path) {
   for (Document* other : workspace_.dependents(path)) publish(*other);
+}
+
+void Server::schedule_publish(const Document& document) {
+  if (diagnostics_delay_.count() == 0) {
+    publish(document);
+    return;
+  }
+  const std::string uri = document.uri();
+  dispatcher_.timers().schedule("diagnostics " + uri, diagnostics_delay_, [this, uri] {
+    // A closed document has no timer left (did_close cancels it); look it up regardless.
+    if (const Document* doc = workspace_.find(uri)) publish(*doc);
+  });
+}
+
+void Server::publish_syntax_now(const Document& document) {
+  std::vector<LspDiagnostic> shown = syntax_diagnostics(document, links_, encoding_);
+  for (LspDiagnostic d : published_[document.uri()]) {
+    d.item["range"] = to_range(document.lines(), document.text(), d.bytes, encoding_);
+    shown.push_back(std::move(d));
+  }
+  std::stable_sort(shown.begin(), shown.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
+    return a.bytes.begin < b.bytes.begin;
+  });
+  dispatcher_.notify(
+      "textDocument/publishDiagnostics",
+      {{"uri", document.uri()}, {"version", document.version()}, {"diagnostics", to_json(shown)}});
 }
 
 void Server::did_close(const json& params) {
@@ -144,17 +188,25 @@ void Server::did_close(const json& params) {
   const Document* doc = workspace_.find(uri);
   const std::string path = doc != nullptr ? doc->path() : std::string();
   workspace_.close(uri);
+  dispatcher_.timers().cancel("diagnostics " + uri);
+  published_.erase(uri);
   dispatcher_.notify("textDocument/publishDiagnostics",
                      {{"uri", uri}, {"diagnostics", json::array()}});
   if (!path.empty()) publish_dependents(path);  // they read the file from disk now
 }
 
 void Server::publish(const Document& document) {
-  const Analysis& analysis = workspace_.analysis(document);
-  dispatcher_.notify("textDocument/publishDiagnostics",
-                     {{"uri", document.uri()},
-                      {"version", document.version()},
-                      {"diagnostics", to_lsp_diagnostics(analysis, links_, encoding_)}});
+  dispatcher_.timers().cancel("diagnostics " + document.uri());
+  std::vector<LspDiagnostic> all =
+      lsp_diagnostics(workspace_.analysis(document), links_, encoding_);
+  std::vector<LspDiagnostic>& semantic = published_[document.uri()];
+  semantic.clear();
+  for (const LspDiagnostic& d : all) {
+    if (!d.syntax) semantic.push_back(d);
+  }
+  dispatcher_.notify(
+      "textDocument/publishDiagnostics",
+      {{"uri", document.uri()}, {"version", document.version()}, {"diagnostics", to_json(all)}});
 }
 
 }  // namespace yagi::lsp

@@ -3,6 +3,11 @@
 // The YAGI side of the language server: registers the document and feature methods on a
 // protocol dispatcher and maps each request onto the core, the formatter and the linter.
 
+#include <chrono>
+#include <map>
+#include <string>
+#include <vector>
+
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
 #include "workspace.hpp"
@@ -18,7 +23,14 @@ class Server {
   void did_open(const json& params);
   void did_change(const json& params);
   void did_close(const json& params);
+  /// Publishes every diagnostic of `document` (analysing it if needed).
   void publish(const Document& document);
+  /// Publishes the syntax diagnostics of `document`'s current tree with the last published
+  /// semantic and lint findings moved through the edits since; the full set follows after
+  /// the debounce delay.
+  void publish_syntax_now(const Document& document);
+  /// Publishes `document` in full after the debounce delay (at once when the delay is 0).
+  void schedule_publish(const Document& document);
   /// Republishes the open documents that include the file at `path` (it changed).
   void publish_dependents(const std::string& path);
 
@@ -31,6 +43,12 @@ class Server {
   Workspace workspace_;
   DocsLinks links_;
   Encoding encoding_ = Encoding::kUtf16;
+  /// Debounce of semantic and lint diagnostics after an edit (initializationOptions
+  /// `diagnosticsDelay`, in ms).
+  std::chrono::milliseconds diagnostics_delay_{150};
+  /// The semantic and lint findings last published for each open document (by URI), kept
+  /// in step with its edits.
+  std::map<std::string, std::vector<LspDiagnostic>> published_;
 };
 
 }  // namespace yagi::lsp

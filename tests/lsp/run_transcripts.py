@@ -10,6 +10,8 @@ comments):
                            `$/cancelRequest` right behind its request reaches the server first
   {"send_raw": "TEXT"}     bytes written as they are (for malformed framing), no header added
   {"expect": PATTERN}      the next server message must match PATTERN
+  {"sleep": MS}            what is pending goes out, then the driver waits MS milliseconds
+                           (messages arriving meanwhile are matched by the next expects)
   {"exit": CODE}           stdin is closed; the server must exit with CODE and send nothing
                            more
 
@@ -29,6 +31,7 @@ import os
 import subprocess
 import sys
 import threading
+import time
 import queue
 
 
@@ -138,6 +141,9 @@ def run(binary, transcript):
             problem = matches(step["expect"], message)
             if problem:
                 return fail(number, f"{problem}\n  message: {json.dumps(message, ensure_ascii=False)}")
+        elif "sleep" in step:
+            flush()
+            time.sleep(step["sleep"] / 1000)
         elif "exit" in step:
             flush()
             proc.stdin.close()

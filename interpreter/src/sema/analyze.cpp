@@ -5,18 +5,6 @@
 
 namespace yagi::sema {
 
-namespace {
-
-bool is_syntax_code(const std::string& code) {
-  for (const Code c : {Code::kSyntaxError, Code::kMissingToken, Code::kUnclosedConstruct,
-                       Code::kUnterminatedString, Code::kUnterminatedComment}) {
-    if (code_info(c).code == code) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 SemanticModel analyze(const frontend::Program& program, DiagnosticList& out) {
   DiagnosticList found;
   Analysis analysis(program, found);

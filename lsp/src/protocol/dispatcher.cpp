@@ -98,6 +98,7 @@ void Dispatcher::handle_request(const Message& message) {
     }
     if (message.method == "shutdown") {
       shutdown_ = true;
+      timers_ = Timers();
       send_(make_response(message.id, nullptr));
       return;
     }

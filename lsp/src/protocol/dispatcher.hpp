@@ -10,6 +10,7 @@
 #include <string>
 
 #include "protocol/jsonrpc.hpp"
+#include "protocol/timers.hpp"
 
 namespace yagi::lsp::protocol {
 
@@ -44,6 +45,10 @@ class Dispatcher {
     send_(make_notification(method, std::move(params)));
   }
 
+  /// Deferred work on the message thread (the loop runs it between messages). Nothing runs
+  /// after `shutdown`.
+  Timers& timers() { return timers_; }
+
   PositionEncoding encoding() const { return encoding_; }
   bool exited() const { return exited_; }
   /// 0 when `exit` came after `shutdown`, else 1.
@@ -59,6 +64,7 @@ class Dispatcher {
   std::map<std::string, RequestHandler> requests_;
   std::map<std::string, NotificationHandler> notifications_;
   std::set<std::string> cancelled_;  // ids, dumped as JSON text
+  Timers timers_;
   PositionEncoding encoding_ = PositionEncoding::kUtf16;
   bool initialized_ = false;
   bool shutdown_ = false;

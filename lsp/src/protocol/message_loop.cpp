@@ -13,11 +13,12 @@
 namespace yagi::lsp::protocol {
 namespace {
 
-/// Reads what is available (blocking when `wait`); false at end of input.
-bool read_some(int fd, FrameReader& reader, bool wait) {
-  if (!wait) {
+/// Reads what is available, waiting up to `timeout_ms` for it (-1: until input comes); false
+/// at end of input.
+bool read_some(int fd, FrameReader& reader, int timeout_ms) {
+  if (timeout_ms >= 0) {
     pollfd p{fd, POLLIN, 0};
-    if (poll(&p, 1, 0) <= 0 || (p.revents & (POLLIN | POLLHUP)) == 0) return true;
+    if (poll(&p, 1, timeout_ms) <= 0 || (p.revents & (POLLIN | POLLHUP)) == 0) return true;
   }
   char buffer[65536];
   while (true) {
@@ -50,6 +51,32 @@ bool is_cancel(const json& value) {
   return value.is_object() && value.value("method", json()) == "$/cancelRequest";
 }
 
+/// How long the loop may sleep waiting for input before a timer is due (-1: no timer).
+int wait_ms(const Timers& timers) {
+  const auto deadline = timers.next_deadline();
+  if (!deadline) return -1;
+  const auto left =
+      std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Timers::Clock::now());
+  return left.count() <= 0 ? 0 : static_cast<int>(left.count()) + 1;
+}
+
+void log_if_slow(const std::string& what, Timers::Clock::time_point start) {
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(Timers::Clock::now() - start).count();
+  if (ms > 50) log_line("slow turn: " + what + " took " + std::to_string(ms) + " ms");
+}
+
+/// Runs the timers that are due; a failing task is logged and the others still run.
+void run_timers(Dispatcher& dispatcher) {
+  const auto start = Timers::Clock::now();
+  try {
+    dispatcher.timers().run_due(start);
+  } catch (const std::exception& e) {
+    log_line(std::string("deferred task failed: ") + e.what());
+  }
+  log_if_slow("deferred work", start);
+}
+
 }  // namespace
 
 int run_message_loop(int input_fd, Dispatcher& dispatcher) {
@@ -58,12 +85,18 @@ int run_message_loop(int input_fd, Dispatcher& dispatcher) {
   bool open = true;
   while (!dispatcher.exited()) {
     while (open && queue.empty()) {
-      open = read_some(input_fd, reader, true);
+      const int timeout = wait_ms(dispatcher.timers());
+      if (timeout == 0) {
+        run_timers(dispatcher);
+        continue;
+      }
+      open = read_some(input_fd, reader, timeout);
       take_messages(reader, queue);
+      if (queue.empty() && open) run_timers(dispatcher);
     }
     if (queue.empty()) break;  // end of input
     if (open) {
-      open = read_some(input_fd, reader, false);
+      open = read_some(input_fd, reader, 0);
       take_messages(reader, queue);
     }
     // Cancellations take effect before the requests waiting ahead of them run.
@@ -78,14 +111,9 @@ int run_message_loop(int input_fd, Dispatcher& dispatcher) {
     if (queue.empty()) continue;
     const json message = std::move(queue.front());
     queue.pop_front();
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Timers::Clock::now();
     dispatcher.handle(message);
-    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
-                        std::chrono::steady_clock::now() - start)
-                        .count();
-    if (ms > 50) {
-      log_line("slow turn: " + method_of(message) + " took " + std::to_string(ms) + " ms");
-    }
+    log_if_slow(method_of(message), start);
   }
   return dispatcher.exited() ? dispatcher.exit_code() : 1;
 }

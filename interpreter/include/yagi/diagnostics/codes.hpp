@@ -76,6 +76,9 @@ struct CodeInfo {
 const CodeInfo& code_info(Code code);
 std::span<const CodeInfo> all_codes();
 
+/// Whether `code` is one of the syntax codes (E001–E005), which the parser's diagnostics use.
+bool is_syntax_code(std::string_view code);
+
 /// Adds a diagnostic with the code's stable string and default severity.
 Diagnostic& report(DiagnosticList& list, Code code, SourceRange range, std::string message);
 
