@@ -5,6 +5,8 @@
 #include "formatting.hpp"
 #include "hover.hpp"
 #include "navigation.hpp"
+#include "selection_range.hpp"
+#include "signature_help.hpp"
 #include "symbols.hpp"
 
 namespace yagi::lsp {
@@ -77,6 +79,36 @@ Server::Server(protocol::Dispatcher& dispatcher)
   dispatcher_.on_request("textDocument/formatting", [this](const json& p) {
     return format_document(document(p), p.value("options", json::object()), encoding_);
   });
+  dispatcher_.on_request("textDocument/semanticTokens/full", [this](const json& p) {
+    const Document& doc = document(p);
+    return semantic_tokens_.full(doc.uri(), workspace_.analysis(doc), encoding_);
+  });
+  dispatcher_.on_request("textDocument/semanticTokens/full/delta", [this](const json& p) {
+    const Document& doc = document(p);
+    return semantic_tokens_.delta(doc.uri(), p.value("previousResultId", std::string()),
+                                  workspace_.analysis(doc), encoding_);
+  });
+  dispatcher_.on_request("textDocument/semanticTokens/range", [this](const json& p) {
+    const Document& doc = document(p);
+    if (!p.contains("range")) {
+      throw RequestError(ErrorCode::kInvalidParams, "params.range is missing");
+    }
+    const ByteRange bytes{
+        doc.lines().offset(doc.text(), from_position(p["range"].at("start")), encoding_),
+        doc.lines().offset(doc.text(), from_position(p["range"].at("end")), encoding_)};
+    return SemanticTokensCache::range(workspace_.analysis(doc), bytes, encoding_);
+  });
+  dispatcher_.on_request("textDocument/selectionRange", [this](const json& p) {
+    const Document& doc = document(p);
+    if (!p.contains("positions") || !p["positions"].is_array()) {
+      throw RequestError(ErrorCode::kInvalidParams, "params.positions is missing");
+    }
+    return selection_ranges(doc, p["positions"], encoding_);
+  });
+  dispatcher_.on_request("textDocument/signatureHelp", [this](const json& p) {
+    const Document& doc = document(p);
+    return signature_help(workspace_.analysis(doc), doc, offset(doc, p));
+  });
 }
 
 json Server::capabilities(const json& params, protocol::PositionEncoding encoding) {
@@ -94,7 +126,10 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
               {"documentSymbolProvider", true},
               {"foldingRangeProvider", true},
               {"documentFormattingProvider", true},
-              {"completionProvider", {{"triggerCharacters", {"$"}}}}};
+              {"completionProvider", {{"triggerCharacters", {"$"}}}},
+              {"semanticTokensProvider", semantic_tokens_options()},
+              {"selectionRangeProvider", true},
+              {"signatureHelpProvider", signature_help_options()}};
 }
 
 Document& Server::document(const json& params) {
@@ -144,6 +179,7 @@ void Server::did_close(const json& params) {
   const Document* doc = workspace_.find(uri);
   const std::string path = doc != nullptr ? doc->path() : std::string();
   workspace_.close(uri);
+  semantic_tokens_.forget(uri);
   dispatcher_.notify("textDocument/publishDiagnostics",
                      {{"uri", uri}, {"diagnostics", json::array()}});
   if (!path.empty()) publish_dependents(path);  // they read the file from disk now

@@ -5,6 +5,7 @@
 
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
+#include "semantic_tokens.hpp"
 #include "workspace.hpp"
 
 namespace yagi::lsp {
@@ -31,6 +32,7 @@ class Server {
   Workspace workspace_;
   DocsLinks links_;
   Encoding encoding_ = Encoding::kUtf16;
+  SemanticTokensCache semantic_tokens_;
 };
 
 }  // namespace yagi::lsp
