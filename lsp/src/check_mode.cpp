@@ -11,6 +11,7 @@
 #include "formatting.hpp"
 #include "hover.hpp"
 #include "navigation.hpp"
+#include "semantic_tokens.hpp"
 #include "symbols.hpp"
 #include "uri.hpp"
 #include "workspace.hpp"
@@ -41,6 +42,7 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
   json labels = json::array();
   for (const json& item : completions["items"]) labels.push_back(item["label"]);
   report["completionAtEnd"] = labels;
+  report["semanticTokens"] = encode_tokens(semantic_tokens(analysis, kEncoding));
 
   // Hover, definition, references and highlights at the first occurrence of each symbol.
   json symbols = json::array();

@@ -17,6 +17,9 @@ greeted = next(s for s in report["symbols"] if s["name"] == "greeted")
 assert "Everyone greeted so far." in greeted["hover"]["contents"]["value"]
 assert len(greeted["references"]) == 5, greeted["references"]
 assert "greet" in report["completionAtEnd"]
+tokens = report["semanticTokens"]
+assert len(tokens) % 5 == 0 and len(tokens) >= 5 * 5, tokens
+assert tokens[3::5].count(0) >= 3, tokens  # `greeted` (fluent) is declared and read
 PY
 if "$lsp" --check "$repo/no/such/file.y" 2>/dev/null; then
   echo "expected a failure for a missing file" >&2
