@@ -284,3 +284,26 @@ TEST_CASE("selection ranges: nested objects, innermost first, in UTF-16") {
   CHECK(last["range"] == json::parse(R"({"start": {"line": 0, "character": 0},
                                          "end": {"line": 2, "character": 0}})"));
 }
+
+TEST_CASE("semantic tokens and signature help: broken texts keep the invariants") {
+  const std::string program = kProgram;
+  for (size_t cut = 0; cut < program.size(); cut += 23) {
+    const std::string text = program.substr(0, cut) + program.substr(cut + 3);
+    Workspace ws;
+    const Document& doc = ws.open("untitled:cut", 1, text);
+    const Analysis& a = ws.analysis(doc);
+    const std::vector<SemanticToken> tokens = semantic_tokens(a, Encoding::kUtf16);
+    for (size_t i = 0; i < tokens.size(); ++i) {
+      CHECK(tokens[i].length > 0);
+      if (i > 0) {
+        const SemanticToken& p = tokens[i - 1];
+        CHECK((p.line < tokens[i].line ||
+               (p.line == tokens[i].line && p.column + p.length <= tokens[i].column)));
+      }
+    }
+    for (uint32_t offset = 0; offset <= text.size(); offset += 11) {
+      const json help = signature_help(a, doc, offset);
+      CHECK((help.is_null() || help["signatures"].size() == 1));
+    }
+  }
+}

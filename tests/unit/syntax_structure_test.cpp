@@ -3,6 +3,9 @@
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "yagi/syntax/call_context.hpp"
@@ -159,4 +162,56 @@ TEST_CASE("call_at: commas of a nested tuple count for the tuple, not the call")
   REQUIRE(c);
   CHECK(c->name == "goto");
   CHECK(c->active_argument == 1);
+}
+
+namespace {
+
+std::vector<std::string> sample_texts() {
+  std::vector<std::string> out;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(
+           std::filesystem::path(YAGI_SOURCE_DIR) / "samples")) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".y") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    out.push_back(buffer.str());
+  }
+  REQUIRE(out.size() >= 3);
+  return out;
+}
+
+/// The invariants of both queries at every offset of `text`.
+void check_everywhere(const std::string& text, uint32_t step) {
+  const SyntaxTree tree = SyntaxTree::parse(text);
+  const auto size = static_cast<uint32_t>(text.size());
+  for (uint32_t offset = 0; offset <= size; offset += step) {
+    const std::vector<ByteRange> ranges = enclosing_ranges(tree, offset);
+    REQUIRE(!ranges.empty());
+    CHECK(ranges.back() == ByteRange{0, size});
+    CHECK(ranges.front().begin <= offset);
+    CHECK(offset <= ranges.front().end + 1);  // at most white space right behind a token
+    for (size_t i = 1; i < ranges.size(); ++i) {
+      CHECK(ranges[i].begin <= ranges[i - 1].begin);
+      CHECK(ranges[i - 1].end <= ranges[i].end);
+      CHECK(ranges[i] != ranges[i - 1]);
+    }
+    if (const std::optional<CallContext> c = call_at(tree, offset)) {
+      CHECK(text.substr(c->name_range.begin, c->name_range.end - c->name_range.begin) == c->name);
+      CHECK(text.substr(c->open_paren.begin, 1) == "(");
+      CHECK(c->name_range.end <= c->open_paren.begin);
+      CHECK(c->open_paren.end <= offset);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("selection and call_at: invariants at every offset of the samples, intact and broken") {
+  for (const std::string& text : sample_texts()) {
+    check_everywhere(text, 1);
+    // Broken while typing: one character deleted here and there.
+    for (size_t cut = 0; cut < text.size(); cut += 389) {
+      check_everywhere(text.substr(0, cut) + text.substr(cut + 1), 7);
+    }
+  }
 }
