@@ -10,6 +10,7 @@
 
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
+#include "semantic_tokens.hpp"
 #include "workspace.hpp"
 
 namespace yagi::lsp {
@@ -49,6 +50,7 @@ class Server {
   /// The semantic and lint findings last published for each open document (by URI), kept
   /// in step with its edits.
   std::map<std::string, std::vector<LspDiagnostic>> published_;
+  SemanticTokensCache semantic_tokens_;
 };
 
 }  // namespace yagi::lsp
