@@ -1,6 +1,7 @@
 // Entry point of the YAGI extension: language detection for `.y`, the language client for
-// yagi-lsp, and the commands that manage it. The decisions live in pure modules (detect,
-// languageSwitch, serverPath, settings) that are unit-tested without VS Code.
+// yagi-lsp, the commands that manage it, and the run UI (runUi.ts). The decisions live in pure
+// modules (detect, languageSwitch, serverPath, settings, lenses, runFormat, stateHtml) that are
+// unit-tested without VS Code.
 import * as fs from 'fs';
 import * as os from 'os';
 import * as vscode from 'vscode';
@@ -13,12 +14,25 @@ import {
   TransportKind,
 } from 'vscode-languageclient/node';
 import { autoLanguageFor, toggledLanguage, YAGI } from './languageSwitch';
+import { LensCommand, rewriteLensCommand } from './lenses';
+import { ServerState, statusBarText } from './runFormat';
+import { RunClient, runClientOf, RunUi } from './runUi';
 import { resolveServerPath } from './serverPath';
-import { initializationOptions, readSettings } from './settings';
+import {
+  configurationChange,
+  initializationOptions,
+  readSettings,
+  SERVER_SETTING_SECTIONS,
+  YagiSettings,
+} from './settings';
 
 let client: LanguageClient | undefined;
+let runClient: RunClient | undefined;
 let outputChannel: vscode.OutputChannel | undefined;
 let statusItem: vscode.StatusBarItem | undefined;
+let runUi: RunUi | undefined;
+let serverState: ServerState = 'stopped';
+let serverTooltip = '';
 /** Set once the server was started (or tried): from then on setting changes restart it. */
 let startAttempted = false;
 /** Documents whose language the user chose with yagi.toggleLanguage: never switched again. */
@@ -48,11 +62,26 @@ function configuredServer(): { path: string; args: string[] } {
   };
 }
 
-function setStatus(text: string, tooltip: string, error = false): void {
+const currentSettings = (): YagiSettings =>
+  readSettings((k, d) => vscode.workspace.getConfiguration('yagi').get(k, d));
+
+/** The status bar item: the server's state and the last run's outcome. */
+function renderStatus(): void {
   if (!statusItem) return;
-  statusItem.text = text;
-  statusItem.tooltip = tooltip;
-  statusItem.backgroundColor = error ? new vscode.ThemeColor('statusBarItem.errorBackground') : undefined;
+  statusItem.text = statusBarText(serverState, runUi?.lastRun, runUi?.running);
+  const last = runUi?.lastRun;
+  const run = last ? `\nLast run: ${last.cancelled ? 'cancelled' : last.ok ? 'ok' : `failed: ${last.failure?.message ?? ''}`}, ${last.steps} steps` : '';
+  statusItem.tooltip = serverTooltip + run;
+  statusItem.backgroundColor =
+    serverState === 'error' || serverState === 'stopped'
+      ? new vscode.ThemeColor('statusBarItem.errorBackground')
+      : undefined;
+}
+
+function setStatus(state: ServerState, tooltip: string): void {
+  serverState = state;
+  serverTooltip = tooltip;
+  renderStatus();
 }
 
 async function startClient(context: vscode.ExtensionContext): Promise<void> {
@@ -68,7 +97,7 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
   });
   if (!resolved.ok) {
     outputChannel?.appendLine(resolved.message);
-    setStatus('$(error) YAGI', `Language server not started: ${resolved.message}`, true);
+    setStatus('error', `Language server not started: ${resolved.message}`);
     // not awaited: activation must not wait for the user to dismiss the message
     void vscode.window.showErrorMessage(resolved.message, 'Open Settings', 'Show Log').then((choice) => {
       if (choice === 'Open Settings') {
@@ -82,30 +111,42 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
 
   const run = { command: resolved.command, args: server.args, transport: TransportKind.stdio };
   const serverOptions: ServerOptions = { run, debug: run };
-  const settings = readSettings((k, d) => vscode.workspace.getConfiguration('yagi').get(k, d));
+  const settings = currentSettings();
   const clientOptions: LanguageClientOptions = {
     documentSelector: [
       { scheme: 'file', language: YAGI },
       { scheme: 'untitled', language: YAGI },
     ],
-    initializationOptions: initializationOptions(settings),
+    initializationOptions: initializationOptions(settings, vscode.workspace.isTrusted),
     outputChannel,
     revealOutputChannelOn: RevealOutputChannelOn.Never,
-    synchronize: { configurationSection: 'yagi' },
+    middleware: {
+      // The server's lenses name its own commands (yagi.run / yagi.evaluate); a click goes
+      // through the extension's commands instead, the same path as the command palette.
+      provideCodeLenses: async (document, token, next) => {
+        const lenses = await next(document, token);
+        for (const lens of lenses ?? []) {
+          if (lens.command) lens.command = rewriteLensCommand(lens.command as LensCommand) as vscode.Command;
+        }
+        return lenses;
+      },
+    },
   };
   client = new LanguageClient('yagi', 'YAGI Language Server', serverOptions, clientOptions);
   context.subscriptions.push(
     client.onDidChangeState((e) => {
-      if (e.newState === State.Running) setStatus('$(check) YAGI', `yagi-lsp running (${resolved.command})`);
-      else if (e.newState === State.Starting) setStatus('$(sync~spin) YAGI', 'yagi-lsp starting');
-      else setStatus('$(circle-slash) YAGI', 'yagi-lsp stopped', true);
+      if (e.newState === State.Running) setStatus('running', `yagi-lsp running (${resolved.command})`);
+      else if (e.newState === State.Starting) setStatus('starting', 'yagi-lsp starting');
+      else setStatus('stopped', 'yagi-lsp stopped');
     }),
   );
-  setStatus('$(sync~spin) YAGI', 'yagi-lsp starting');
+  runClient = runClientOf(client);
+  runUi?.attach(runClient);
+  setStatus('starting', 'yagi-lsp starting');
   try {
     await client.start();
   } catch (err) {
-    setStatus('$(error) YAGI', `yagi-lsp failed to start: ${String(err)}`, true);
+    setStatus('error', `yagi-lsp failed to start: ${String(err)}`);
     outputChannel?.appendLine(`yagi-lsp failed to start: ${String(err)}`);
   }
 }
@@ -151,6 +192,8 @@ export async function activate(context: vscode.ExtensionContext): Promise<void> 
   statusItem.name = 'YAGI';
   statusItem.command = 'yagi.showServerLog';
   context.subscriptions.push(outputChannel, statusItem);
+  runUi = new RunUi({ client: () => (client ? runClient : undefined), settings: currentSettings, changed: renderStatus });
+  context.subscriptions.push(...runUi.register());
 
   const updateStatusVisibility = (): void => {
     if (vscode.window.activeTextEditor?.document.languageId === YAGI) statusItem?.show();
@@ -175,7 +218,15 @@ export async function activate(context: vscode.ExtensionContext): Promise<void> 
     vscode.window.onDidChangeActiveTextEditor(updateStatusVisibility),
     vscode.workspace.onDidChangeConfiguration(async (e) => {
       if (startAttempted && e.affectsConfiguration('yagi.server')) await restartClient(context);
+      else if (client && SERVER_SETTING_SECTIONS.some((s) => e.affectsConfiguration(s))) {
+        await client.sendNotification(
+          'workspace/didChangeConfiguration',
+          configurationChange(currentSettings(), vscode.workspace.isTrusted),
+        );
+      }
     }),
+    // restart: the workspace's server path/arguments now count, and the server learns
+    // workspaceTrusted = true from its initialization options
     vscode.workspace.onDidGrantWorkspaceTrust(async () => {
       if (startAttempted) await restartClient(context);
     }),
@@ -190,4 +241,5 @@ export async function activate(context: vscode.ExtensionContext): Promise<void> 
 export async function deactivate(): Promise<void> {
   await stopClient();
   startAttempted = false;
+  runUi = undefined;
 }

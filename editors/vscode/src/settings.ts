@@ -1,4 +1,6 @@
-// The initialization options sent to yagi-lsp, built from the `yagi.*` settings. Pure.
+// The settings sent to yagi-lsp, built from the `yagi.*` settings: the `initializationOptions`
+// at start and the `workspace/didChangeConfiguration` payload on every change, both in the
+// shape of the server contract (docs/lsp.md, "Settings"). Pure.
 
 export interface YagiSettings {
   lintConfigPath: string;
@@ -12,6 +14,7 @@ export interface InitializationOptions {
   lint: { configPath: string | null };
   inlayHints: { enabled: boolean };
   run: { backend: string; seed: number | null; choice: 'random' | 'first' };
+  workspaceTrusted: boolean;
 }
 
 type Getter = <T>(key: string, fallback: T) => T;
@@ -28,10 +31,24 @@ export function readSettings(get: Getter): YagiSettings {
   };
 }
 
-export function initializationOptions(s: YagiSettings): InitializationOptions {
+export function initializationOptions(s: YagiSettings, workspaceTrusted: boolean): InitializationOptions {
   return {
     lint: { configPath: s.lintConfigPath === '' ? null : s.lintConfigPath },
     inlayHints: { enabled: s.inlayHints },
     run: { backend: s.runBackend, seed: s.runSeed, choice: s.runChoiceMode },
+    workspaceTrusted,
   };
 }
+
+/** The params of the `workspace/didChangeConfiguration` notification sent on a change. */
+export function configurationChange(s: YagiSettings, workspaceTrusted: boolean): {
+  settings: { yagi: InitializationOptions };
+} {
+  return { settings: { yagi: initializationOptions(s, workspaceTrusted) } };
+}
+
+/**
+ * Settings whose change the server learns by `workspace/didChangeConfiguration`. The server
+ * path and arguments restart the server instead; `trace.server` is the client's own.
+ */
+export const SERVER_SETTING_SECTIONS = ['yagi.lint', 'yagi.inlayHints', 'yagi.run'];

@@ -3,6 +3,7 @@ import { strict as assert } from 'assert';
 import * as fs from 'fs';
 import * as path from 'path';
 import { test } from 'node:test';
+import { SERVER_COMMANDS, UI_COMMANDS } from '../protocol';
 import { packageRoot } from './paths';
 
 const pkg = JSON.parse(fs.readFileSync(path.join(packageRoot, 'package.json'), 'utf8'));
@@ -12,9 +13,31 @@ const c = pkg.contributes;
 
 test('every contributed command is registered, and every registered command contributed', () => {
   const contributed = c.commands.map((x: { command: string }) => x.command).sort();
-  const registered = [...extensionSrc.matchAll(/registerCommand\('([^']+)'/g)].map((m) => m[1]).sort();
+  const registered = [
+    ...[...extensionSrc.matchAll(/registerCommand\('([^']+)'/g)].map((m) => m[1]),
+    ...Object.values(UI_COMMANDS), // registered by runUi.ts
+  ].sort();
   assert.deepEqual(registered, contributed);
   for (const cmd of c.commands) assert.equal(cmd.category, 'YAGI', cmd.command);
+  // the client registers the server's own command ids: the extension must not take them
+  for (const id of Object.values(SERVER_COMMANDS)) assert.ok(!contributed.includes(id), id);
+  for (const m of [...c.menus.commandPalette, ...c.menus['editor/title']]) assert.ok(contributed.includes(m.command), m.command);
+});
+
+test('semantic token types and scopes cover the server legend', () => {
+  const legend = ['fluent', 'fact', 'action', 'settingAction', 'procedure', 'event', 'parameter', 'variable'];
+  const standard = new Set(['event', 'parameter', 'variable', 'function']);
+  const declared = new Map<string, string>(
+    c.semanticTokenTypes.map((t: { id: string; superType: string; description: string }) => {
+      assert.ok(t.description, t.id);
+      return [t.id, t.superType];
+    }),
+  );
+  for (const t of legend) assert.ok(standard.has(t) || declared.has(t), `token type ${t} is contributed`);
+  for (const [id, sup] of declared) assert.ok(standard.has(sup) || declared.has(sup), `${id}: super type ${sup}`);
+  const scopes = c.semanticTokenScopes.find((s: { language: string }) => s.language === 'yagi').scopes;
+  for (const t of legend) assert.ok(Array.isArray(scopes[t]) && scopes[t].length > 0, `scope for ${t}`);
+  for (const sel of Object.keys(scopes)) assert.ok(legend.includes(sel.split('.')[0]), sel);
 });
 
 test('every setting has a type, a default and a description, and every setting read exists', () => {
