@@ -11,6 +11,7 @@ packages=(
   clang-format python3
   libtomlplusplus-dev pre-commit python3-jsonschema
   libedit-dev
+  neovim
 )
 missing=()
 for p in "${packages[@]}"; do

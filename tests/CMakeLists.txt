@@ -66,18 +66,58 @@ add_subdirectory(lsp)
 add_test(NAME cli.console COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/console_test.sh
   $<TARGET_FILE:yagi> ${PROJECT_SOURCE_DIR})
 
-# The VS Code extension (editors/vscode): install its locked npm dependencies, compile it and
-# run its unit tests (grammar, language configuration, .y detection, server path). Needs npm
-# and the npm registry; without npm the test is reported as skipped.
+# The VS Code extension (editors/vscode). editors.vscode installs its locked npm dependencies,
+# compiles it and runs its unit tests (the vscode API mocked); the others need that first
+# (fixture vscode_npm) and share its out/ directory (lock editors_vscode_out):
+#   editors.vscode.grammar       TextMate grammar tests (vscode-tmgrammar-test)
+#   editors.vscode.lsp           the real yagi-lsp over stdio, driven by the extension's code
+#   editors.vscode.lsp_commands  the server's run commands and code lenses (yagi.run, ...)
+#   editors.vscode.vsix          npm run package, then the .vsix's contents
+# Needs npm and the npm registry; without npm the tests are reported as skipped.
 find_program(NPM npm)
+set(YAGI_VSCODE_TESTS editors.vscode editors.vscode.grammar editors.vscode.lsp
+  editors.vscode.lsp_commands editors.vscode.vsix)
 if(NPM)
+  set(vscode_dir ${PROJECT_SOURCE_DIR}/editors/vscode)
   add_test(NAME editors.vscode
     COMMAND sh -c "\"${NPM}\" ci --no-audit --no-fund && \"${NPM}\" run compile && \"${NPM}\" test"
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/editors/vscode)
-  set_tests_properties(editors.vscode PROPERTIES TIMEOUT 900)
+    WORKING_DIRECTORY ${vscode_dir})
+  set_tests_properties(editors.vscode PROPERTIES TIMEOUT 900 FIXTURES_SETUP vscode_npm)
+  add_test(NAME editors.vscode.grammar COMMAND ${NPM} run test:grammar WORKING_DIRECTORY ${vscode_dir})
+  add_test(NAME editors.vscode.lsp
+    COMMAND ${CMAKE_COMMAND} -E env YAGI_LSP=$<TARGET_FILE:yagi-lsp> ${NPM} run test:integration
+    WORKING_DIRECTORY ${vscode_dir})
+  add_test(NAME editors.vscode.lsp_commands
+    COMMAND ${CMAKE_COMMAND} -E env YAGI_LSP=$<TARGET_FILE:yagi-lsp> ${NPM} run test:integration-run
+    WORKING_DIRECTORY ${vscode_dir})
+  add_test(NAME editors.vscode.vsix
+    COMMAND sh -c "\"${NPM}\" run package && \"${NPM}\" run test:package"
+    WORKING_DIRECTORY ${vscode_dir})
+  foreach(t ${YAGI_VSCODE_TESTS})
+    set_tests_properties(${t} PROPERTIES RESOURCE_LOCK editors_vscode_out)
+    if(NOT t STREQUAL "editors.vscode")
+      set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED vscode_npm TIMEOUT 300)
+    endif()
+  endforeach()
 else()
-  message(STATUS "npm not found: test editors.vscode (the VS Code extension) will be skipped")
-  add_test(NAME editors.vscode
-    COMMAND sh -c "echo 'editors.vscode skipped: npm not found (install Node.js >= 20 with npm)'; exit 77")
-  set_tests_properties(editors.vscode PROPERTIES SKIP_RETURN_CODE 77)
+  message(STATUS "npm not found: the editors.vscode* tests (the VS Code extension) will be skipped")
+  foreach(t ${YAGI_VSCODE_TESTS})
+    add_test(NAME ${t}
+      COMMAND sh -c "echo '${t} skipped: npm not found (install Node.js >= 20 with npm)'; exit 77")
+    set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
+
+# Neovim with the shipped configuration (editors/neovim/yagi.lua), headless: diagnostics and
+# a hover from yagi-lsp on a file with an error.
+find_program(NVIM nvim)
+if(NVIM)
+  add_test(NAME editors.neovim
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/editors/neovim_test.sh ${NVIM} $<TARGET_FILE:yagi-lsp>
+      ${PROJECT_SOURCE_DIR})
+  set_tests_properties(editors.neovim PROPERTIES TIMEOUT 60)
+else()
+  message(STATUS "nvim not found: test editors.neovim will be skipped")
+  add_test(NAME editors.neovim COMMAND sh -c "echo 'editors.neovim skipped: nvim not found'; exit 77")
+  set_tests_properties(editors.neovim PROPERTIES SKIP_RETURN_CODE 77)
 endif()
