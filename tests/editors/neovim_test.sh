@@ -14,9 +14,24 @@ cp "$src/editors/vscode/test-fixtures/lsp/broken.yagi" "$tmp/broken.yagi"
 cp "$src/samples/hello.y" "$tmp/hello.y"
 cp "$(ls "$src"/editors/vscode/test-fixtures/bison/*.y | head -n 1)" "$tmp/bison.y"
 
+# The parser and queries, installed the way editors/neovim/README.md says (when cc exists).
+rtp="$tmp/rtp"
+mkdir -p "$rtp/parser" "$rtp/queries"
+have_parser=0
+if command -v cc >/dev/null 2>&1; then
+  if cc -shared -fPIC -O2 -I "$src/tree-sitter-yagi/src" "$src/tree-sitter-yagi/src/parser.c" \
+      "$src/tree-sitter-yagi/src/scanner.c" -o "$rtp/parser/yagi.so" 2>"$tmp/cc.err"; then
+    ln -s "$src/tree-sitter-yagi/queries" "$rtp/queries/yagi"
+    have_parser=1
+  else
+    fail "cc could not build the parser: $(cat "$tmp/cc.err")"
+  fi
+fi
+
 cat > "$tmp/test.lua" <<'LUA'
 local env = function(k) local v = os.getenv(k); assert(v, k); return v end
 vim.opt.runtimepath:prepend(env('YAGI_NVIM_RTP'))
+vim.opt.runtimepath:prepend(env('YAGI_TS_RTP'))
 require('yagi').setup({ cmd = { env('YAGI_LSP') }, format_on_save = false })
 local result = { version = tostring(vim.version().major) .. '.' .. tostring(vim.version().minor) }
 
@@ -51,20 +66,35 @@ for _, r in pairs(responses) do
 end
 result.clients = #vim.lsp.buf_get_clients(buf)
 
+-- tree-sitter: the buffer is highlighted, and the highlight query captures its keywords
+result.ts_highlighting = vim.treesitter.highlighter.active[buf] ~= nil
+local okp, parser = pcall(vim.treesitter.get_parser, buf, 'yagi')
+if okp and parser then
+  local root = parser:parse()[1]:root()
+  result.ts_root = root:type()
+  local query = (vim.treesitter.query and vim.treesitter.query.get or vim.treesitter.get_query)('yagi', 'highlights')
+  local captured = {}
+  for id, node in query:iter_captures(root, buf, 0, -1) do
+    captured[vim.treesitter.get_node_text and vim.treesitter.get_node_text(node, buf) or vim.treesitter.query.get_node_text(node, buf)] = query.captures[id]
+  end
+  result.ts_fluent = captured['fluent']
+  result.ts_action = captured['action']
+end
+
 local f = assert(io.open(env('YAGI_NVIM_OUT'), 'w'))
 f:write(vim.fn.json_encode(result))
 f:close()
 vim.cmd('qall!')
 LUA
 
-export YAGI_NVIM_RTP="$src/editors/neovim" YAGI_LSP="$lsp" YAGI_DIR="$tmp" YAGI_NVIM_OUT="$tmp/result.json"
+export YAGI_TS_RTP="$rtp" YAGI_NVIM_RTP="$src/editors/neovim" YAGI_LSP="$lsp" YAGI_DIR="$tmp" YAGI_NVIM_OUT="$tmp/result.json"
 export XDG_CONFIG_HOME="$tmp/config" XDG_DATA_HOME="$tmp/data" XDG_STATE_HOME="$tmp/state" XDG_CACHE_HOME="$tmp/cache"
 timeout 50 "$nvim" --headless --clean -S "$tmp/test.lua" >"$tmp/out" 2>"$tmp/err" </dev/null
 check_status "nvim --headless" 0 $?
 if [ ! -s "$tmp/result.json" ]; then
   fail "no result file; nvim said: $out $err"
 else
-  if python3 - "$tmp/result.json" >"$tmp/check" 2>&1 <<'PY'
+  if python3 - "$tmp/result.json" "$have_parser" >"$tmp/check" 2>&1 <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 problems = []
@@ -84,6 +114,11 @@ if e020:
     want('visted' in d['message'], f"E020 names visted: {d['message']!r}")
     want(d['severity'] == 1, f"E020 is an error (got severity {d['severity']})")
 want('fluent visited[String]' in (r.get('hover') or ''), f"hover shows the declaration (got {r.get('hover')!r}, error {r.get('hover_error')!r})")
+if sys.argv[2] == '1':
+    want(r.get('ts_highlighting') is True, 'tree-sitter highlighting is on for the buffer')
+    want(r.get('ts_root') == 'program', f"the parser parses the buffer (root {r.get('ts_root')!r})")
+    want((r.get('ts_fluent') or '').startswith('keyword'), f"highlights.scm captures `fluent` as a keyword (got {r.get('ts_fluent')!r})")
+    want((r.get('ts_action') or '').startswith('keyword'), f"highlights.scm captures `action` as a keyword (got {r.get('ts_action')!r})")
 print('\n'.join(problems) if problems else f"neovim {r.get('version')}: ok")
 sys.exit(1 if problems else 0)
 PY

@@ -90,15 +90,25 @@ local function attach_lsp(bufnr, opts)
   if id then vim.lsp.buf_attach_client(bufnr, id) end
 end
 
+--- Tree-sitter highlighting with parser/yagi.so and queries/yagi/ from 'runtimepath' (see
+--- README.md). Returns false (and changes nothing) when the parser is not installed.
+function M.start_treesitter(bufnr)
+  if vim.treesitter.start then -- Neovim >= 0.8
+    return (pcall(vim.treesitter.start, bufnr, 'yagi'))
+  end
+  local ok, parser = pcall(vim.treesitter.get_parser, bufnr, 'yagi')
+  if not ok or not parser then return false end
+  vim.treesitter.highlighter.new(parser)
+  return true
+end
+
 local function on_filetype(bufnr, opts)
   vim.bo[bufnr].commentstring = '// %s'
   vim.bo[bufnr].shiftwidth = 2
   vim.bo[bufnr].softtabstop = 2
   vim.bo[bufnr].expandtab = true
-  if opts.treesitter and vim.treesitter and vim.treesitter.start then
-    pcall(vim.treesitter.start, bufnr, 'yagi') -- needs parser/yagi.so (see README.md)
-  end
-  if opts.cmd and #opts.cmd > 0 then attach_lsp(bufnr, opts) end
+  if opts.treesitter then M.start_treesitter(bufnr) end
+  if type(opts.cmd) == 'table' and #opts.cmd > 0 then attach_lsp(bufnr, opts) end -- cmd = false: no client
   if opts.format_on_save then
     vim.api.nvim_create_autocmd('BufWritePre', {
       buffer = bufnr,
