@@ -10,7 +10,12 @@ import { LensCommand, rewriteLensCommand } from '../lenses';
 import type { EvaluateResult, RunResult, RunTrace, StateResult } from '../protocol';
 import { formatTrace, runArguments } from '../runFormat';
 import { renderStateHtml } from '../stateHtml';
+import { installFakeVscode } from './fakeVscode';
 import { defaultSettings, Server } from './server';
+
+const fake = installFakeVscode();
+// eslint-disable-next-line @typescript-eslint/no-require-imports
+const { RunUi, runClientOf } = require('../runUi') as typeof import('../runUi');
 
 let server: Server;
 let uri: string;
@@ -105,4 +110,32 @@ test('an untrusted workspace: yagi.run is refused', async () => {
   } finally {
     await s.close();
   }
+});
+
+test('the run UI itself (runUi.ts) against the server: state view, run, procedure run, trace channel', async () => {
+  const client = runClientOf({
+    sendRequest: (m, p) => server.conn.sendRequest(m, p),
+    onNotification: (m, h) => server.conn.onNotification(m, h),
+    onProgress: (type, token, h) => server.conn.onProgress(type, token, h),
+  });
+  let changes = 0;
+  const ui = new RunUi({ client: () => client, settings: () => defaultSettings, changed: () => changes++ });
+  ui.attach(client);
+  const before = await ui.showState(uri);
+  assert.ok(before && fake.panelHtml.includes('visited'), fake.panelHtml);
+  const r = await ui.run({ uri }, false);
+  assert.equal(r?.ok, true, JSON.stringify(r) + fake.messages.join('\n'));
+  const lines = fake.channels.get('YAGI Run')!;
+  assert.ok(lines.some((l) => l.startsWith('── run ') && l.includes('program of tour.yagi')), lines.join('\n'));
+  assert.ok(lines.includes('   1  visit("home")'), lines.join('\n'));
+  assert.match(lines.at(-1)!, /^── run .*: ok, \d+ steps?$/);
+  assert.ok(fake.panelHtml.includes('<td>home</td>'), 'the state view is refreshed after the run');
+  fake.inputs.push('"x"', 'y');
+  const p = await ui.run({ uri, procedure: 'tour', parameters: ['$a', '$b'] }, true);
+  assert.equal(p?.ok, true, JSON.stringify(p));
+  assert.ok(fake.panelHtml.includes('<td>x</td>') && fake.panelHtml.includes('<td>y</td>'));
+  assert.ok(changes >= 4);
+  const ev = await ui.evaluate({ uri, expression: '<"x"> in visited' });
+  assert.equal(ev?.value, true);
+  ui.dispose();
 });

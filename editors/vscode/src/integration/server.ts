@@ -38,6 +38,11 @@ export class Server {
       this.notifications.push({ method, params });
       for (const w of this.waiters.splice(0)) w();
     });
+    // $/progress for a token nobody subscribed to (with conn.onProgress) is recorded too
+    this.conn.onUnhandledProgress((params) => {
+      this.notifications.push({ method: '$/progress', params });
+      for (const w of this.waiters.splice(0)) w();
+    });
     this.conn.listen();
   }
 
