@@ -130,6 +130,11 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
         }
         return lenses;
       },
+      resolveCodeLens: async (lens, token, next) => {
+        const resolved = await next(lens, token);
+        if (resolved?.command) resolved.command = rewriteLensCommand(resolved.command as LensCommand) as vscode.Command;
+        return resolved;
+      },
     },
   };
   client = new LanguageClient('yagi', 'YAGI Language Server', serverOptions, clientOptions);

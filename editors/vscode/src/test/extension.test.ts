@@ -458,6 +458,12 @@ test('code-lens middleware rewrites the server lens commands', async () => {
     lenses.map((l) => (l as { command?: { command: string } }).command?.command),
     ['yagi.runProgram', 'yagi.runProcedure', 'yagi.evaluateFormula', undefined],
   );
+  const resolve = (c.clientOptions.middleware as { resolveCodeLens: (l: unknown, t: unknown, next: unknown) => Promise<{ command: { command: string } }> }).resolveCodeLens;
+  const resolved = await resolve({ range: {} }, {}, async () => ({
+    range: {},
+    command: { title: '▶ Run', command: 'yagi.run', arguments: [{ uri: programUri, procedure: 'park', parameters: [] }] },
+  }));
+  assert.equal(resolved.command.command, 'yagi.runProcedure', 'a lens resolved later is rewritten too');
 });
 
 test('Run Program: the request, the trace channel, the status bar, the state view refreshed', async () => {
