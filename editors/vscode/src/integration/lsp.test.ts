@@ -31,7 +31,11 @@ after(async () => {
 
 test('diagnostics of a file with an error', async () => {
   const { uri } = await server.open('broken.yagi');
-  const pub = await server.waitFor<PublishDiagnostics>('textDocument/publishDiagnostics', (p) => p.uri === uri);
+  // syntax errors are published at once, semantic and lint findings after a short debounce
+  const pub = await server.waitFor<PublishDiagnostics>(
+    'textDocument/publishDiagnostics',
+    (p) => p.uri === uri && p.diagnostics.some((d) => d.code === 'E020'),
+  );
   const e020 = pub.diagnostics.find((d) => d.code === 'E020');
   assert.ok(e020, JSON.stringify(pub.diagnostics));
   assert.equal(e020.severity, 1);
