@@ -107,9 +107,9 @@ std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const Do
   return out;
 }
 
-json to_json(const std::vector<LspDiagnostic>& diagnostics) {
+json to_json(std::vector<LspDiagnostic>&& diagnostics) {
   json out = json::array();
-  for (const LspDiagnostic& d : diagnostics) out.push_back(d.item);
+  for (LspDiagnostic& d : diagnostics) out.push_back(std::move(d.item));
   return out;
 }
 

@@ -32,8 +32,8 @@ std::vector<LspDiagnostic> lsp_diagnostics(const Analysis& analysis, const DocsL
 /// The syntax diagnostics of `document`'s current tree alone (cheap: no loading or analysis).
 std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const DocsLinks& links,
                                               Encoding encoding);
-/// The `diagnostics` array of a publishDiagnostics notification.
-json to_json(const std::vector<LspDiagnostic>& diagnostics);
+/// The `diagnostics` array of a publishDiagnostics notification (the items are moved).
+json to_json(std::vector<LspDiagnostic>&& diagnostics);
 /// Shorthand: to_json(lsp_diagnostics(...)).
 json to_lsp_diagnostics(const Analysis& analysis, const DocsLinks& links, Encoding encoding);
 

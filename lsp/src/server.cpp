@@ -206,16 +206,17 @@ void Server::schedule_publish(const Document& document) {
 
 void Server::publish_syntax_now(const Document& document) {
   std::vector<LspDiagnostic> shown = syntax_diagnostics(document, links_, encoding_);
-  for (LspDiagnostic d : published_[document.uri()]) {
+  for (const LspDiagnostic& stale : published_[document.uri()]) {
+    LspDiagnostic& d = shown.emplace_back(stale);
     d.item["range"] = to_range(document.lines(), document.text(), d.bytes, encoding_);
-    shown.push_back(std::move(d));
   }
   std::stable_sort(shown.begin(), shown.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
     return a.bytes.begin < b.bytes.begin;
   });
-  dispatcher_.notify(
-      "textDocument/publishDiagnostics",
-      {{"uri", document.uri()}, {"version", document.version()}, {"diagnostics", to_json(shown)}});
+  dispatcher_.notify("textDocument/publishDiagnostics",
+                     {{"uri", document.uri()},
+                      {"version", document.version()},
+                      {"diagnostics", to_json(std::move(shown))}});
 }
 
 void Server::did_close(const json& params) {
@@ -240,9 +241,9 @@ void Server::publish(const Document& document) {
   for (const LspDiagnostic& d : all) {
     if (!d.syntax) semantic.push_back(d);
   }
-  dispatcher_.notify(
-      "textDocument/publishDiagnostics",
-      {{"uri", document.uri()}, {"version", document.version()}, {"diagnostics", to_json(all)}});
+  dispatcher_.notify("textDocument/publishDiagnostics", {{"uri", document.uri()},
+                                                         {"version", document.version()},
+                                                         {"diagnostics", to_json(std::move(all))}});
 }
 
 }  // namespace yagi::lsp
