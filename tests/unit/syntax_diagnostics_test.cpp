@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -186,6 +187,78 @@ TEST_CASE("every closable construct names its closer") {
     CHECK(d.code == "E003");
     CHECK(d.message == c.message);
   }
+}
+
+namespace {
+
+/// The syntax diagnostics of `text` (with their fixes).
+yagi::DiagnosticList syntax_of(const std::string& text) {
+  yagi::SourceManager sources;
+  const yagi::FileId id = sources.add("test.y", text);
+  yagi::DiagnosticList list;
+  yagi::syntax::syntax_diagnostics(yagi::syntax::SyntaxTree::parse(text), sources.file(id), list);
+  return list;
+}
+
+/// `text` with the fix of its first E003 applied; nullopt when it has no E003.
+std::optional<std::string> close_first(const std::string& text, std::string* title = nullptr) {
+  const yagi::DiagnosticList list = syntax_of(text);
+  for (const yagi::Diagnostic& d : list.all()) {
+    if (d.code != "E003") continue;
+    REQUIRE(d.fix);
+    REQUIRE(d.fix->edits.size() == 1);
+    if (title != nullptr) *title = d.fix->title;
+    const yagi::TextEdit& e = d.fix->edits[0];
+    std::string out = text;
+    out.replace(e.range.bytes.begin, e.range.bytes.end - e.range.bytes.begin, e.new_text);
+    return out;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+TEST_CASE("an unclosed construct's diagnostic carries the fix that closes it") {
+  const char* texts[] = {
+      "fluent f[String];\nif f == {} then f;\n",
+      "fluent f[String];\nforeach <$x> in f do f;\n",
+      "fluent f[String];\nproc p() pick <$x> from f such f; end proc\n",
+      "fluent f[String];\nchoose f; or f;\n",
+      "fluent f[String];\nsearch f;\n",
+      "fluent f[String];\naction a()\neffect:\n  f += {\"a\"};\nfluent g[String];\n",
+      "fluent f[String];\nproc p()\n  f += {\"a\"};\nproc q() f; end proc\n",
+      "fluent f[String];\nexogenous-event e() f += {\"a\"};\n",
+      "fluent f[String];\nsense s() f == {}\n",
+      "fluent f[String];\nproc p()\n  if f == {} then\n    f;\n  else\n    f;\nproc q()\n  f;\nend "
+      "proc\n",
+      "fluent f[String];\r\nproc p()\r\n  while f == {} do\r\n    f; // c\r\nend proc\r\n",
+      "fluent f[String];\nproc p() f; end whil\nproc q() f; end proc\n",
+      "proc p()\n  if true then\n    test true;",
+  };
+  for (const char* t : texts) {
+    std::string text = t;
+    CAPTURE(text);
+    int closed = 0;
+    while (std::optional<std::string> next = close_first(text)) {
+      text = *next;
+      REQUIRE(++closed < 5);
+    }
+    CHECK(closed > 0);
+    CHECK(syntax_of(text).empty());
+  }
+
+  std::string title;
+  CHECK(close_first("fluent f[String];\nproc p()\n  while f == {} do\n    f; // c\nend proc\n",
+                    &title) ==
+        "fluent f[String];\nproc p()\n  while f == {} do\n    f; // c\n  end while\nend proc\n");
+  CHECK(title == "add the missing `end while`");
+  CHECK(close_first(
+            "fluent f[String];\r\nproc p()\r\n  while f == {} do\r\n    f;\r\nend proc\r\n") ==
+        "fluent f[String];\r\nproc p()\r\n  while f == {} do\r\n    f;\r\n  end while\r\nend "
+        "proc\r\n");
+  CHECK(close_first("fluent f[String];\nproc p() f; end whil\nproc q() f; end proc\n", &title) ==
+        "fluent f[String];\nproc p() f; end proc\nproc q() f; end proc\n");
+  CHECK(title == "replace `end whil` with `end proc`");
 }
 
 TEST_CASE("two constructs unclosed at one point are both reported") {

@@ -41,6 +41,8 @@ struct Finding {
   ByteRange range;
   ByteRange region;
   std::string message;
+  // E003: the edit that closes the construct (reported as the diagnostic's fix).
+  std::optional<Fix> fix = std::nullopt;
 };
 
 // ------------------------------------------------------------------ words and text
@@ -308,6 +310,8 @@ class Collector {
   void check_string(TSNode node);
   void check_comment(TSNode node);
   void on_unclosed(TSNode node);
+  Fix closer_fix(uint32_t keyword, uint32_t at, std::string_view closer,
+                 std::optional<ByteRange> misspelt) const;
   void on_missing(TSNode node, const char* field);
   void check_blocks(TSNode node);
   void on_error(TSNode node);
@@ -588,6 +592,54 @@ void Collector::on_unclosed(TSNode node) {
   }
   add(Code::kUnclosedConstruct, keyword_range, region,
       opened + " is not closed: expected " + expected);
+  findings_.back().fix =
+      closer_fix(keyword_range.begin, at, kConstructs[kind].closer,
+                 next.found && construct_closed_by(next.keyword) >= kConstructs.size()
+                     ? std::optional<ByteRange>(ByteRange{static_cast<uint32_t>(next_at),
+                                                          static_cast<uint32_t>(next.end_offset)})
+                     : std::nullopt);
+}
+
+// The edit that closes a construct opened at `keyword` whose closer is missing at `at` (the
+// missing_closer): a misspelt closer (`end whil`, `misspelt`) is replaced; otherwise
+// `end KEYWORD` goes on its own line behind the construct's last token, indented like the
+// line of its keyword (or, when more code follows on that line, in front of that code).
+Fix Collector::closer_fix(uint32_t keyword, uint32_t at, std::string_view closer,
+                          std::optional<ByteRange> misspelt) const {
+  const std::string end_text = "end " + std::string(closer);
+  if (misspelt) {
+    return Fix{"replace `" + quote(text(*misspelt)) + "` with `" + end_text + "`",
+               {{SourceRange{source_.id, *misspelt}, end_text}}};
+  }
+  size_t line = keyword;
+  while (line > 0 && text_[line - 1] != '\n') --line;
+  size_t indent_end = line;
+  while (indent_end < text_.size() && (text_[indent_end] == ' ' || text_[indent_end] == '\t')) {
+    ++indent_end;
+  }
+  const std::string indent(text_.substr(line, indent_end - line));
+  // Behind the last token, its trailing blanks and comments on the same line.
+  size_t o = last_token_.valid ? std::min<size_t>(last_token_.range.end, at) : at;
+  while (o < text_.size()) {
+    if (text_[o] == ' ' || text_[o] == '\t') {
+      ++o;
+    } else if (text_.compare(o, 2, "//") == 0) {
+      o = std::min(text_.find('\n', o), text_.size());
+    } else if (text_.compare(o, 2, "/*") == 0) {
+      const size_t close = text_.find("*/", o + 2);
+      o = close == std::string_view::npos ? text_.size() : close + 2;
+    } else {
+      break;
+    }
+  }
+  const uint32_t insert_at = static_cast<uint32_t>(o);
+  const bool line_ends = o >= text_.size() || text_[o] == '\n' || text_[o] == '\r';
+  const size_t lf = text_.find('\n');
+  const std::string newline =
+      lf != std::string_view::npos && lf > 0 && text_[lf - 1] == '\r' ? "\r\n" : "\n";
+  const std::string new_text = line_ends ? newline + indent + end_text : end_text + " ";
+  return Fix{"add the missing `" + end_text + "`",
+             {{SourceRange{source_.id, ByteRange{insert_at, insert_at}}, new_text}}};
 }
 
 // ------------------------------------------------------------------ MISSING tokens
@@ -1037,7 +1089,8 @@ void syntax_diagnostics(const SyntaxTree& tree, const SourceFile& source, Diagno
   });
   for (Finding& f : findings) {
     if (f.message.empty()) continue;  // only claimed its region as a cascade
-    report(out, f.code, SourceRange{source.id, f.range}, std::move(f.message));
+    Diagnostic& d = report(out, f.code, SourceRange{source.id, f.range}, std::move(f.message));
+    d.fix = std::move(f.fix);
   }
 }
 
