@@ -252,4 +252,23 @@ FormatResult format_range(const syntax::SyntaxTree& tree, LineRange lines,
   return result;
 }
 
+FormatResult format_items(const syntax::SyntaxTree& tree, ByteRange bytes,
+                          const FormatOptions& options) {
+  std::optional<uint32_t> first;
+  uint32_t last = 0;
+  for (const Child& item : children(tree.root())) {
+    const uint32_t begin = ts_node_start_byte(item.node);
+    const uint32_t end = ts_node_end_byte(item.node);
+    const bool touched = bytes.begin == bytes.end ? begin <= bytes.begin && bytes.begin <= end
+                                                  : begin < bytes.end && bytes.begin < end;
+    if (!touched) continue;
+    if (!first) first = ts_node_start_point(item.node).row + 1;
+    last = ts_node_end_point(item.node).row + 1;
+  }
+  if (first) return format_range(tree, LineRange{*first, last}, options);
+  FormatResult result;  // no item touched: nothing to format, but the same refusals
+  prepare(tree, options, result);
+  return result;
+}
+
 }  // namespace yagi::format

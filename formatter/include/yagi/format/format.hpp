@@ -65,6 +65,12 @@ FormatResult format_document(const syntax::SyntaxTree& tree, const FormatOptions
 FormatResult format_range(const syntax::SyntaxTree& tree, LineRange lines,
                           const FormatOptions& options);
 
+/// Formats the top-level items that the bytes `range` of the input touch (an empty range: the
+/// item it stands in or at either end of), through format_range() over their lines; nothing
+/// when it touches none.
+FormatResult format_items(const syntax::SyntaxTree& tree, ByteRange range,
+                          const FormatOptions& options);
+
 /// Convenience for callers holding text: parses it and formats the whole document.
 FormatResult format_text(std::string text, const FormatOptions& options);
 
