@@ -46,31 +46,35 @@ std::string default_docs_base() {
   return {};
 }
 
+json to_lsp_diagnostic(const Analysis& analysis, const lint::Finding& finding,
+                       const DocsLinks& links, Encoding encoding) {
+  const Diagnostic& d = finding.diagnostic;
+  json item{{"range", to_range(analysis.source(), d.range.bytes, encoding)},
+            {"severity", lsp_severity(d.severity)},
+            {"code", d.code},
+            {"source", "yagi"},
+            {"message", d.message}};
+  const std::string href = links.href(d.code, finding.rule);
+  if (!href.empty()) item["codeDescription"] = {{"href", href}};
+  if (!d.related.empty()) {
+    json related = json::array();
+    for (const RelatedLocation& r : d.related) {
+      if (!r.range.valid()) continue;
+      related.push_back(
+          {{"location", to_location(analysis.program, r.range, encoding)}, {"message", r.message}});
+    }
+    item["relatedInformation"] = std::move(related);
+  }
+  return item;
+}
+
 json to_lsp_diagnostics(const Analysis& analysis, const DocsLinks& links, Encoding encoding) {
   json out = json::array();
-  const SourceFile& source = analysis.source();
-  auto add = [&](const Diagnostic& d, const std::string& name) {
-    if (d.range.file != analysis.file) return;
-    json item{{"range", to_range(source, d.range.bytes, encoding)},
-              {"severity", lsp_severity(d.severity)},
-              {"code", d.code},
-              {"source", "yagi"},
-              {"message", d.message}};
-    const std::string href = links.href(d.code, name);
-    if (!href.empty()) item["codeDescription"] = {{"href", href}};
-    if (!d.related.empty()) {
-      json related = json::array();
-      for (const RelatedLocation& r : d.related) {
-        if (!r.range.valid()) continue;
-        related.push_back({{"location", to_location(analysis.program, r.range, encoding)},
-                           {"message", r.message}});
-      }
-      item["relatedInformation"] = std::move(related);
-    }
-    out.push_back(std::move(item));
-  };
   if (!analysis.program.loaded) return out;
-  for (const lint::Finding& f : analysis.lint.findings) add(f.diagnostic, f.rule);
+  for (const lint::Finding& f : analysis.lint.findings) {
+    if (f.diagnostic.range.file != analysis.file) continue;
+    out.push_back(to_lsp_diagnostic(analysis, f, links, encoding));
+  }
   return out;
 }
 

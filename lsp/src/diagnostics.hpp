@@ -16,6 +16,10 @@ struct DocsLinks {
   std::string href(const std::string& code, const std::string& name) const;
 };
 
+/// One finding of the document of `analysis` as an LSP Diagnostic.
+json to_lsp_diagnostic(const Analysis& analysis, const lint::Finding& finding,
+                       const DocsLinks& links, Encoding encoding);
+
 /// The diagnostics array for the document of `analysis`.
 json to_lsp_diagnostics(const Analysis& analysis, const DocsLinks& links, Encoding encoding);
 

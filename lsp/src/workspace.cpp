@@ -23,6 +23,12 @@ Document* Workspace::find(const std::string& uri) {
   return it == documents_.end() ? nullptr : it->second.get();
 }
 
+std::vector<Document*> Workspace::documents() {
+  std::vector<Document*> out;
+  for (const auto& [uri, doc] : documents_) out.push_back(doc.get());
+  return out;
+}
+
 std::vector<Document*> Workspace::dependents(const std::string& path) {
   std::vector<Document*> out;
   for (const auto& [uri, cached] : cache_) {
@@ -44,7 +50,7 @@ const Analysis& Workspace::analysis(const Document& document) {
   if (cached.analysis && cached.generation == generation_) return *cached.analysis;
   std::map<std::string, const Document*> open;
   for (const auto& [uri, doc] : documents_) open[doc->path()] = doc.get();
-  cached.analysis = analyze(document, open);
+  cached.analysis = analyze(document, open, lint_config_);
   cached.generation = generation_;
   return *cached.analysis;
 }

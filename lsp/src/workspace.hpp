@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,13 @@ class Workspace {
   Document* find(const std::string& uri);
   /// Call after editing a document.
   void changed() { ++generation_; }
+  /// The lint configuration file to use instead of the nearest one (none: the nearest).
+  void set_lint_config(std::optional<std::string> path) {
+    lint_config_ = std::move(path);
+    changed();
+  }
+  /// Every open document, in URI order.
+  std::vector<Document*> documents();
 
   /// The other open documents whose last analysed program read the file at `path` (they
   /// include it), in URI order.
@@ -37,6 +45,7 @@ class Workspace {
   std::map<std::string, std::unique_ptr<Document>> documents_;  // by URI
   std::map<std::string, Cached> cache_;                         // by URI
   uint64_t generation_ = 1;
+  std::optional<std::string> lint_config_;
 };
 
 }  // namespace yagi::lsp
