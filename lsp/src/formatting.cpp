@@ -5,12 +5,17 @@
 
 namespace yagi::lsp {
 
-json format_document(const Document& document, const json& options, Encoding encoding) {
+namespace {
+
+format::FormatOptions settings_of(const json& options) {
   format::FormatOptions settings;
   if (options.is_object() && options.contains("tabSize")) {
     settings.indent = options["tabSize"].get<uint32_t>();
   }
-  const format::FormatResult result = format::format_document(document.tree(), settings);
+  return settings;
+}
+
+json to_edits(const Document& document, const format::FormatResult& result, Encoding encoding) {
   json edits = json::array();
   if (result.status == format::Status::kRefused) {
     throw protocol::RequestError(protocol::ErrorCode::kRequestFailed,
@@ -26,6 +31,19 @@ json format_document(const Document& document, const json& options, Encoding enc
          {"newText", e.new_text}});
   }
   return edits;
+}
+
+}  // namespace
+
+json format_document(const Document& document, const json& options, Encoding encoding) {
+  return to_edits(document, format::format_document(document.tree(), settings_of(options)),
+                  encoding);
+}
+
+json format_document_range(const Document& document, ByteRange range, const json& options,
+                           Encoding encoding) {
+  return to_edits(document, format::format_items(document.tree(), range, settings_of(options)),
+                  encoding);
 }
 
 }  // namespace yagi::lsp

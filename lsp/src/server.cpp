@@ -1,11 +1,16 @@
 #include "server.hpp"
 
+#include <filesystem>
+
+#include "code_actions.hpp"
 #include "completion.hpp"
 #include "folding.hpp"
 #include "formatting.hpp"
 #include "hover.hpp"
+#include "inlay_hints.hpp"
 #include "navigation.hpp"
 #include "symbols.hpp"
+#include "uri.hpp"
 
 namespace yagi::lsp {
 namespace {
@@ -77,6 +82,28 @@ Server::Server(protocol::Dispatcher& dispatcher)
   dispatcher_.on_request("textDocument/formatting", [this](const json& p) {
     return format_document(document(p), p.value("options", json::object()), encoding_);
   });
+  dispatcher_.on_request("textDocument/rangeFormatting", [this](const json& p) {
+    const Document& doc = document(p);
+    return format_document_range(doc, byte_range(doc, p), p.value("options", json::object()),
+                                 encoding_);
+  });
+  dispatcher_.on_request("textDocument/codeAction", [this](const json& p) {
+    const Document& doc = document(p);
+    const ByteRange range = byte_range(doc, p);
+    CodeActionKinds kinds;
+    if (p.contains("context") && p["context"].contains("only")) {
+      kinds.only = p["context"]["only"].get<std::vector<std::string>>();
+    }
+    return code_actions(workspace_.analysis(doc), doc, range, kinds, links_, encoding_);
+  });
+  dispatcher_.on_request("textDocument/inlayHint", [this](const json& p) {
+    const Document& doc = document(p);
+    const ByteRange range = byte_range(doc, p);
+    if (!settings_.inlay_hints) return json::array();
+    return inlay_hints(workspace_.analysis(doc), range, encoding_);
+  });
+  dispatcher_.on_notification("workspace/didChangeConfiguration",
+                              [this](const json& p) { did_change_configuration(p); });
 }
 
 json Server::capabilities(const json& params, protocol::PositionEncoding encoding) {
@@ -86,6 +113,10 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
     links_.base = options["docsBaseUrl"].get<std::string>();
     if (!links_.base.empty() && links_.base.back() != '/') links_.base += '/';
   }
+  if (params.contains("rootUri") && params["rootUri"].is_string()) {
+    root_path_ = path_of_uri(params["rootUri"].get<std::string>());
+  }
+  apply_settings(parse_settings(options, Settings{}));
   return json{{"textDocumentSync", {{"openClose", true}, {"change", 2}}},
               {"hoverProvider", true},
               {"definitionProvider", true},
@@ -94,6 +125,10 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
               {"documentSymbolProvider", true},
               {"foldingRangeProvider", true},
               {"documentFormattingProvider", true},
+              {"documentRangeFormattingProvider", true},
+              {"codeActionProvider",
+               {{"codeActionKinds", {std::string(kQuickFixKind), std::string(kFixAllKind)}}}},
+              {"inlayHintProvider", true},
               {"completionProvider", {{"triggerCharacters", {"$"}}}}};
 }
 
@@ -109,6 +144,51 @@ uint32_t Server::offset(const Document& document, const json& params) const {
     throw RequestError(ErrorCode::kInvalidParams, "params.position is missing");
   }
   return document.lines().offset(document.text(), from_position(params["position"]), encoding_);
+}
+
+ByteRange Server::byte_range(const Document& document, const json& params) const {
+  if (!params.contains("range") || !params["range"].is_object()) {
+    throw RequestError(ErrorCode::kInvalidParams, "params.range is missing");
+  }
+  const json& range = params["range"];
+  const LineIndex& lines = document.lines();
+  uint32_t begin = lines.offset(document.text(), from_position(range.at("start")), encoding_);
+  uint32_t end = lines.offset(document.text(), from_position(range.at("end")), encoding_);
+  if (end < begin) std::swap(begin, end);
+  return ByteRange{begin, end};
+}
+
+void Server::apply_settings(const SettingsUpdate& update) {
+  for (const std::string& problem : update.problems) {
+    dispatcher_.notify("window/showMessage",
+                       {{"type", 2}, {"message", "yagi-lsp: setting ignored: " + problem}});
+  }
+  settings_ = update.settings;
+  std::optional<std::string> config = settings_.lint_config_path;
+  if (config && !root_path_.empty() && std::filesystem::path(*config).is_relative()) {
+    config = (std::filesystem::path(root_path_) / *config).lexically_normal().string();
+  }
+  workspace_.set_lint_config(config);
+  config_errors_.clear();  // show a configuration error again after a settings change
+}
+
+void Server::did_change_configuration(const json& params) {
+  const json section = configuration_section(params);
+  if (section.is_null()) return;
+  apply_settings(parse_settings(section, settings_));
+  for (Document* doc : workspace_.documents()) publish(*doc);
+}
+
+void Server::report_config_error(const Analysis& analysis) {
+  if (analysis.config_error.empty() || !config_errors_.insert(analysis.config_error).second) {
+    return;
+  }
+  dispatcher_.notify("window/showMessage",
+                     {{"type", 2},
+                      {"message",
+                       "yagi-lsp: the lint configuration cannot be used, so the "
+                       "default rules apply: " +
+                           analysis.config_error}});
 }
 
 void Server::did_open(const json& params) {
@@ -151,6 +231,7 @@ void Server::did_close(const json& params) {
 
 void Server::publish(const Document& document) {
   const Analysis& analysis = workspace_.analysis(document);
+  report_config_error(analysis);
   dispatcher_.notify("textDocument/publishDiagnostics",
                      {{"uri", document.uri()},
                       {"version", document.version()},

@@ -3,8 +3,12 @@
 // The YAGI side of the language server: registers the document and feature methods on a
 // protocol dispatcher and maps each request onto the core, the formatter and the linter.
 
+#include <set>
+#include <string>
+
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
+#include "settings.hpp"
 #include "workspace.hpp"
 
 namespace yagi::lsp {
@@ -26,11 +30,23 @@ class Server {
   Document& document(const json& params);
   /// The byte offset of params.position in `document`.
   uint32_t offset(const Document& document, const json& params) const;
+  /// The bytes of params.range in `document`.
+  ByteRange byte_range(const Document& document, const json& params) const;
+
+  /// Applies settings (initializationOptions, didChangeConfiguration) and warns about keys
+  /// that were ignored.
+  void apply_settings(const SettingsUpdate& update);
+  void did_change_configuration(const json& params);
+  /// A window/showMessage warning, once per distinct lint configuration error.
+  void report_config_error(const Analysis& analysis);
 
   protocol::Dispatcher& dispatcher_;
   Workspace workspace_;
   DocsLinks links_;
   Encoding encoding_ = Encoding::kUtf16;
+  Settings settings_;
+  std::string root_path_;                // the workspace root, for a relative lint.configPath
+  std::set<std::string> config_errors_;  // the ones already shown
 };
 
 }  // namespace yagi::lsp
