@@ -333,7 +333,9 @@ json code_actions(const Analysis& analysis, const Document& document, ByteRange 
   const std::string undeclared_callable(code_info(Code::kUndeclaredCallable).code);
   const ast::File& file = analysis.program.files[analysis.file];
 
-  json fixable = json::array();  // the diagnostics the fix-all action fixes
+  json fixable = json::array();    // the diagnostics the fix-all action fixes
+  std::set<std::string> declared;  // one declaration per name, however many uses are in range
+  bool safe_fix_in_range = false;
   for (const lint::Finding& f : analysis.lint.findings) {
     const Diagnostic& d = f.diagnostic;
     if (d.range.file != analysis.file) continue;
@@ -343,7 +345,9 @@ json code_actions(const Analysis& analysis, const Document& document, ByteRange 
                     [&](const TextEdit& e) { return e.range.file == analysis.file; });
     const bool safe = f.applicability == lint::Applicability::kSafe;
     if (in_file && safe) fixable.push_back(b.diagnostic(f));
-    if (!touches(d.range.bytes, range) || !kinds.allows(kQuickFixKind)) continue;
+    if (!touches(d.range.bytes, range)) continue;
+    safe_fix_in_range = safe_fix_in_range || (in_file && safe);
+    if (!kinds.allows(kQuickFixKind)) continue;
     if (in_file && (f.applicability || f.core)) {
       json edits = json::array();
       for (const TextEdit& e : d.fix->edits) edits.push_back(b.edit(e.range.bytes, e.new_text));
@@ -353,8 +357,8 @@ json code_actions(const Analysis& analysis, const Document& document, ByteRange 
     }
     const std::string name(
         b.text().substr(d.range.bytes.begin, d.range.bytes.end - d.range.bytes.begin));
-    if (d.code == undeclared_relation && analysis.model.action(name) == nullptr &&
-        analysis.model.procedure(name) == nullptr) {
+    if (d.code == undeclared_relation && declared.insert(name).second &&
+        analysis.model.action(name) == nullptr && analysis.model.procedure(name) == nullptr) {
       RelationUses uses(name);
       uses.walk(file);
       const size_t first = uses.first_item.value_or(file.items.size());
@@ -363,8 +367,8 @@ json code_actions(const Analysis& analysis, const Document& document, ByteRange 
           json::array({insert_declaration(b, first, relation_declaration(name, uses), true)}),
           false));
     }
-    if (d.code == undeclared_callable && analysis.model.relation(name) == nullptr &&
-        analysis.model.event(name) == nullptr) {
+    if (d.code == undeclared_callable && declared.insert("(" + name).second &&
+        analysis.model.relation(name) == nullptr && analysis.model.event(name) == nullptr) {
       CallUses uses(name, d.range.bytes.begin);
       uses.walk(file);
       if (uses.call != nullptr) {
@@ -377,7 +381,10 @@ json code_actions(const Analysis& analysis, const Document& document, ByteRange 
     }
   }
 
-  if (!fixable.empty() && kinds.allows(kFixAllKind)) {
+  // Fixing everything re-lints the program in passes, so a request that does not ask for
+  // the kind by name (a light bulb) gets it only next to a finding it fixes.
+  const bool wanted = kinds.only ? kinds.allows(kFixAllKind) : safe_fix_in_range;
+  if (!fixable.empty() && wanted) {
     if (std::optional<json> edits = fix_all(b, document)) {
       out.push_back(b.action("Fix all safe yagi-lint findings", kFixAllKind, std::move(fixable),
                              std::move(*edits), false));

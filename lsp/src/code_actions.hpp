@@ -27,7 +27,8 @@ struct CodeActionKinds {
 };
 
 /// The code actions for the diagnostics of `document` (the root of `analysis`) that touch the
-/// byte range `range`, and the fix-all action when the document has safe fixes.
+/// byte range `range`, and the fix-all action when the document has safe fixes (and, without
+/// `only`, one of them touches the range).
 json code_actions(const Analysis& analysis, const Document& document, ByteRange range,
                   const CodeActionKinds& kinds, const DocsLinks& links, Encoding encoding);
 

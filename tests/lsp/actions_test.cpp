@@ -188,7 +188,15 @@ TEST_CASE("code actions: source.fixAll.yagi applies every safe fix, honouring co
       "test true;\n";
   Opened o(text);
   const json* all = nullptr;
-  const json actions = o.actions({0, 0});
+  // Without `only`, fix-all comes next to a finding it fixes.
+  const auto fix_all_in = [](const json& list) {
+    return std::count_if(list.begin(), list.end(),
+                         [](const json& a) { return a["kind"] == "source.fixAll.yagi"; });
+  };
+  CHECK(fix_all_in(o.actions({0, 0})) == 0);
+  const uint32_t stray = static_cast<uint32_t>(text.find(";;") + 1);
+  const json actions = o.actions({stray, stray});
+  CHECK(fix_all_in(actions) == 1);
   for (const json& a : actions) {
     if (a["kind"] == "source.fixAll.yagi") all = &a;
   }
@@ -235,6 +243,13 @@ TEST_CASE("code actions: declare an undeclared relation, columns inferred from i
         "test <\"hall\", _> in location;\n");
   Opened again(fixed);
   CHECK_FALSE(has(codes(again.analysis()), "E020"));
+  // Two uses reported, one declaration offered.
+  const auto e020 = codes(o.analysis());
+  CHECK(std::count(e020.begin(), e020.end(), "E020") == 2);
+  const json all = o.actions(whole(text));
+  CHECK(std::count_if(all.begin(), all.end(), [](const json& a) {
+          return a["title"] == "declare the fluent `location`";
+        }) == 1);
 }
 
 TEST_CASE("code actions: a declaration goes above the first use when nothing is declared before") {
