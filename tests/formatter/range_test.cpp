@@ -108,3 +108,30 @@ TEST_CASE("range: a file with syntax errors is not formatted") {
   CHECK(result.text == "f  ;\nproc p( g; end proc\n");
   CHECK(result.edits.empty());
 }
+
+TEST_CASE("items: the top-level items a byte range touches, whole") {
+  const std::string all = test::formatted(kProgram);
+  const size_t proc = all.find("proc p()");
+  const size_t end = all.find("end proc\n") + 9;
+  const std::string proc_formatted =
+      "fluent   f[String];\n" + all.substr(proc, end - proc) + "g  ;\n";
+  auto items = [](const std::string& text, uint32_t begin, uint32_t end_byte) {
+    const auto tree = syntax::SyntaxTree::parse(text);
+    return format_items(tree, ByteRange{begin, end_byte}, {});
+  };
+  // A range on one statement inside the procedure formats all of the procedure.
+  const uint32_t inner = static_cast<uint32_t>(kProgram.find("e(  )"));
+  CHECK(items(kProgram, inner, inner + 2).text == proc_formatted);
+  // A cursor (empty range) inside, or right behind, an item stands for it.
+  CHECK(items(kProgram, inner, inner).text == proc_formatted);
+  const uint32_t g_end = static_cast<uint32_t>(kProgram.size() - 1);
+  CHECK(items(kProgram, g_end, g_end).text.ends_with("end proc\ng;\n"));
+  // Two items.
+  CHECK(items(kProgram, 0, inner).text.starts_with("fluent f[String];\nproc p()\n  a();\n"));
+  // No item touched: nothing changes; syntax errors: refused as everywhere.
+  const std::string blank = "f  ;\n\n\ng  ;\n";
+  const FormatResult none = items(blank, 6, 6);
+  CHECK(none.ok());
+  CHECK_FALSE(none.changed());
+  CHECK(items("f  ;\nproc p( g; end proc\n", 0, 2).status == Status::kSyntaxErrors);
+}
