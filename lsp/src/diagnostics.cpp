@@ -71,26 +71,32 @@ json base_item(const Diagnostic& d, const std::string& name, const SourceFile& s
 
 }  // namespace
 
+json to_lsp_diagnostic(const Analysis& analysis, const lint::Finding& finding,
+                       const DocsLinks& links, Encoding encoding) {
+  const Diagnostic& d = finding.diagnostic;
+  json item = base_item(d, finding.rule, analysis.source(), links, encoding);
+  if (!d.related.empty()) {
+    json related = json::array();
+    for (const RelatedLocation& r : d.related) {
+      if (!r.range.valid()) continue;
+      related.push_back(
+          {{"location", to_location(analysis.program, r.range, encoding)}, {"message", r.message}});
+    }
+    item["relatedInformation"] = std::move(related);
+  }
+  return item;
+}
+
 std::vector<LspDiagnostic> lsp_diagnostics(const Analysis& analysis, const DocsLinks& links,
                                            Encoding encoding) {
   std::vector<LspDiagnostic> out;
-  const SourceFile& source = analysis.source();
-  auto add = [&](const Diagnostic& d, const std::string& name) {
-    if (d.range.file != analysis.file) return;
-    json item = base_item(d, name, source, links, encoding);
-    if (!d.related.empty()) {
-      json related = json::array();
-      for (const RelatedLocation& r : d.related) {
-        if (!r.range.valid()) continue;
-        related.push_back({{"location", to_location(analysis.program, r.range, encoding)},
-                           {"message", r.message}});
-      }
-      item["relatedInformation"] = std::move(related);
-    }
-    out.push_back({d.range.bytes, is_syntax_code(d.code), std::move(item)});
-  };
   if (!analysis.program.loaded) return out;
-  for (const lint::Finding& f : analysis.lint.findings) add(f.diagnostic, f.rule);
+  for (const lint::Finding& f : analysis.lint.findings) {
+    const Diagnostic& d = f.diagnostic;
+    if (d.range.file != analysis.file) continue;
+    out.push_back(
+        {d.range.bytes, is_syntax_code(d.code), to_lsp_diagnostic(analysis, f, links, encoding)});
+  }
   return out;
 }
 

@@ -26,6 +26,10 @@ struct LspDiagnostic {
   json item;
 };
 
+/// One finding of the document of `analysis` as an LSP Diagnostic.
+json to_lsp_diagnostic(const Analysis& analysis, const lint::Finding& finding,
+                       const DocsLinks& links, Encoding encoding);
+
 /// The diagnostics of the document of `analysis`: syntax, `yagi check` and lint findings.
 std::vector<LspDiagnostic> lsp_diagnostics(const Analysis& analysis, const DocsLinks& links,
                                            Encoding encoding);

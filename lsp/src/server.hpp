@@ -5,12 +5,14 @@
 
 #include <chrono>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
 #include "semantic_tokens.hpp"
+#include "settings.hpp"
 #include "workspace.hpp"
 
 namespace yagi::lsp {
@@ -39,6 +41,15 @@ class Server {
   Document& document(const json& params);
   /// The byte offset of params.position in `document`.
   uint32_t offset(const Document& document, const json& params) const;
+  /// The bytes of params.range in `document`.
+  ByteRange byte_range(const Document& document, const json& params) const;
+
+  /// Applies settings (initializationOptions, didChangeConfiguration) and warns about keys
+  /// that were ignored.
+  void apply_settings(const SettingsUpdate& update);
+  void did_change_configuration(const json& params);
+  /// A window/showMessage warning, once per distinct lint configuration error.
+  void report_config_error(const Analysis& analysis);
 
   protocol::Dispatcher& dispatcher_;
   Workspace workspace_;
@@ -51,6 +62,9 @@ class Server {
   /// in step with its edits.
   std::map<std::string, std::vector<LspDiagnostic>> published_;
   SemanticTokensCache semantic_tokens_;
+  Settings settings_;
+  std::string root_path_;                // the workspace root, for a relative lint.configPath
+  std::set<std::string> config_errors_;  // the ones already shown
 };
 
 }  // namespace yagi::lsp
