@@ -67,15 +67,15 @@ TEST_CASE("plugin: loading errors are clear") {
 }
 
 TEST_CASE("backend factory: unknown and malformed specifications") {
-  CHECK_THROWS_WITH_AS(
-      make_system_interface("ros2:/robot"),
-      "unknown backend 'ros2'; expected console, sim:FILE, process:COMMAND or plugin:PATH",
-      std::runtime_error);
+  CHECK_THROWS_WITH_AS(make_system_interface("ros2:/robot"),
+                       "unknown backend 'ros2'; expected console, sim:FILE, process:COMMAND, "
+                       "plugin:PATH or ros:MAPPING",
+                       std::runtime_error);
   CHECK_THROWS_WITH_AS(
       make_system_interface(""),
-      "unknown backend ''; expected console, sim:FILE, process:COMMAND or plugin:PATH",
+      "unknown backend ''; expected console, sim:FILE, process:COMMAND, plugin:PATH or ros:MAPPING",
       std::runtime_error);
-  for (const char* spec : {"sim", "sim:", "plugin", "plugin:", "console:x"}) {
+  for (const char* spec : {"sim", "sim:", "plugin", "plugin:", "console:x", "ros", "ros:"}) {
     CAPTURE(spec);
     CHECK_THROWS_WITH_AS(make_system_interface(spec), doctest::Contains("malformed backend"),
                          std::runtime_error);

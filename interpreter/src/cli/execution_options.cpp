@@ -34,8 +34,9 @@ void add_execution_options(po::options_description& options, ExecutionSettings& 
   runtime::RunOptions& run = settings.options;
   options.add_options()(
       "backend", po::value(&settings.backend)->default_value("console"),
-      "system interface: console, sim:FILE.json, process:COMMAND, plugin:PATH.so[:CONFIG]")(
-      "seed", po::value(&settings.seed), "seed for pick/choose (default: random, printed)")(
+      "system interface: console, sim:FILE.json, process:COMMAND, plugin:PATH.so[:CONFIG], "
+      "ros:MAPPING.json")("seed", po::value(&settings.seed),
+                          "seed for pick/choose (default: random, printed)")(
       "choice", po::value(&settings.choice)->default_value("random"),
       "how pick/choose choose online: random or first")("db", po::value(&settings.db),
                                                         "persist the state to this SQLite file")(

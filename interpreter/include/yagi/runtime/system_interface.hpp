@@ -56,7 +56,8 @@ class SystemInterface {
 };
 
 /// Creates a backend from a `--backend` specification: "console", "sim:FILE.json",
-/// "process:COMMAND", "plugin:PATH.so[:CONFIG]". Throws std::runtime_error with a clear
+/// "process:COMMAND", "plugin:PATH.so[:CONFIG]", "ros:MAPPING.json" (the ROS plug-in that
+/// ships with yagi, docs/ros.md). Throws std::runtime_error with a clear
 /// message for an unknown kind or a backend that cannot start.
 std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec);
 

@@ -34,12 +34,31 @@ std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec) 
     return backends::load_plugin(argument.substr(0, colon),
                                  colon == std::string::npos ? "" : argument.substr(colon + 1));
   }
-  if (kind == "console" || kind == "sim" || kind == "plugin") {
-    throw std::runtime_error("malformed backend '" + spec +
-                             "'; expected console, sim:FILE, process:COMMAND or plugin:PATH");
+  if (kind == "ros" && rest.starts_with(':') && !argument.empty()) {
+    // The ROS plug-in ships with yagi (docs/ros.md); the argument is its mapping file.
+    const std::string plugin = backends::find_bundled_plugin(
+        "libyagi_ros_plugin.so", "YAGI_ROS_PLUGIN",
+        "; it is built only where the ROS development packages are installed (docs/ros.md)");
+    try {
+      return backends::load_plugin(plugin, argument);
+    } catch (const std::runtime_error& error) {
+      // "plugin: 'PATH' failed to start: WHY" → "ros: WHY": the path is not the user's.
+      const std::string text = error.what();
+      const std::string marker = "failed to start: ";
+      const size_t at = text.find(marker);
+      if (at == std::string::npos) throw;
+      const std::string why = text.substr(at + marker.size());
+      throw std::runtime_error(why.starts_with("ros: ") ? why : "ros: " + why);
+    }
   }
-  throw std::runtime_error("unknown backend '" + kind +
-                           "'; expected console, sim:FILE, process:COMMAND or plugin:PATH");
+  if (kind == "console" || kind == "sim" || kind == "plugin" || kind == "ros") {
+    throw std::runtime_error(
+        "malformed backend '" + spec +
+        "'; expected console, sim:FILE, process:COMMAND, plugin:PATH or ros:MAPPING");
+  }
+  throw std::runtime_error(
+      "unknown backend '" + kind +
+      "'; expected console, sim:FILE, process:COMMAND, plugin:PATH or ros:MAPPING");
 }
 
 }  // namespace yagi::runtime

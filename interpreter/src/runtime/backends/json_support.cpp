@@ -57,6 +57,26 @@ std::string describe_type(const Json& value) {
   }
 }
 
+void Where::fail(const std::string& message) const {
+  throw std::runtime_error(origin + ": " + (path.empty() ? "" : path + ": ") + message);
+}
+
+void check_keys(const Json& object, const Where& where, const std::set<std::string>& allowed) {
+  if (!object.is_object()) where.fail("must be an object, not " + describe_type(object));
+  for (const auto& [key, value] : object.items()) {
+    if (allowed.count(key) == 0) {
+      std::string list;
+      for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
+      where.fail("unknown key '" + key + "' (expected " + list + ")");
+    }
+  }
+}
+
+std::string get_string(const Json& value, const Where& where) {
+  if (!value.is_string()) where.fail("must be a string, not " + describe_type(value));
+  return value.get<std::string>();
+}
+
 ExogenousEvent make_event(const std::string& name, const Json& args, const std::string& where) {
   ExogenousEvent event;
   event.name = name;

@@ -2,9 +2,14 @@
 
 #include <dlfcn.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <system_error>
 
 namespace yagi::runtime::backends {
 
@@ -86,6 +91,28 @@ std::unique_ptr<SystemInterface> load_plugin(const std::string& path, const std:
                              (error[0] != '\0' ? error : "no reason given"));
   }
   return std::make_unique<PluginSystemInterface>(handle, inner);
+}
+
+std::string find_bundled_plugin(const std::string& file_name, const std::string& variable,
+                                const std::string& missing_hint) {
+  namespace fs = std::filesystem;
+  if (const char* chosen = std::getenv(variable.c_str()); chosen != nullptr && *chosen != '\0') {
+    return chosen;
+  }
+  std::error_code error;
+  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
+  std::string tried;
+  if (!error) {
+    const fs::path directory = executable.parent_path();
+    for (const fs::path& candidate :
+         {directory / file_name, directory.parent_path() / "lib" / "yagi" / file_name}) {
+      if (fs::exists(candidate, error)) return candidate.string();
+      tried += (tried.empty() ? "" : ", ") + candidate.string();
+    }
+  }
+  throw std::runtime_error("cannot find " + file_name + " (looked in " +
+                           (tried.empty() ? "no place: the executable is unknown" : tried) + "; " +
+                           variable + " names it explicitly)" + missing_hint);
 }
 
 }  // namespace yagi::runtime::backends

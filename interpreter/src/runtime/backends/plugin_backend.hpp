@@ -16,4 +16,11 @@ namespace yagi::runtime::backends {
 /// the library, the symbol or the factory fails.
 std::unique_ptr<SystemInterface> load_plugin(const std::string& path, const std::string& config);
 
+/// Where a plug-in that ships with yagi (`file_name`, e.g. "libyagi_ros_plugin.so") is: the
+/// path in the environment variable `variable` when it is set; else beside the running
+/// executable (the build tree); else in `../lib/yagi/` next to it (an installed tree). Throws
+/// std::runtime_error listing the places tried, with `missing_hint` appended.
+std::string find_bundled_plugin(const std::string& file_name, const std::string& variable,
+                                const std::string& missing_hint);
+
 }  // namespace yagi::runtime::backends

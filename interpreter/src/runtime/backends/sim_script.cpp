@@ -1,7 +1,6 @@
 #include "sim_script.hpp"
 
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,37 +9,6 @@
 namespace yagi::runtime::backends {
 
 namespace {
-
-/// Error context: the file and the JSON path of the value being read ("answers[2].match").
-struct Where {
-  const std::string& origin;
-  std::string path;
-
-  Where operator/(const std::string& key) const { return {origin, path + "." + key}; }
-  Where operator[](size_t index) const {
-    return {origin, path + "[" + std::to_string(index) + "]"};
-  }
-  [[noreturn]] void fail(const std::string& message) const {
-    throw std::runtime_error(origin + ": " + (path.empty() ? "" : path + ": ") + message);
-  }
-  std::string text() const { return origin + ": " + path; }
-};
-
-void check_keys(const Json& object, const Where& where, const std::set<std::string>& allowed) {
-  if (!object.is_object()) where.fail("must be an object, not " + describe_type(object));
-  for (const auto& [key, value] : object.items()) {
-    if (allowed.count(key) == 0) {
-      std::string list;
-      for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
-      where.fail("unknown key '" + key + "' (expected " + list + ")");
-    }
-  }
-}
-
-std::string get_string(const Json& value, const Where& where) {
-  if (!value.is_string()) where.fail("must be a string, not " + describe_type(value));
-  return value.get<std::string>();
-}
 
 uint64_t get_count(const Json& value, const Where& where) {
   if (!value.is_number_unsigned()) {
@@ -57,18 +25,6 @@ SimPattern get_pattern(const Json& value, const Where& where) {
   } catch (const std::regex_error& error) {
     where.fail("bad regular expression '" + source + "': " + error.what());
   }
-}
-
-/// The highest `$N` group a template uses, or -1.
-int highest_group(const std::string& text) {
-  int highest = -1;
-  for (size_t i = 0; i + 1 < text.size(); ++i) {
-    if (text[i] != '$') continue;
-    const char next = text[i + 1];
-    if (next >= '0' && next <= '9') highest = std::max(highest, next - '0');
-    ++i;  // `$$` and `$N` consume two characters
-  }
-  return highest;
 }
 
 void check_groups(const std::string& text, const SimPattern& pattern, const Where& where) {
@@ -128,24 +84,6 @@ SimEvent parse_event(const Json& json, const Where& where) {
 }
 
 }  // namespace
-
-std::string substitute_groups(const std::string& text, const std::smatch& groups) {
-  std::string out;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char next = i + 1 < text.size() ? text[i + 1] : '\0';
-    if (text[i] == '$' && next >= '0' && next <= '9') {
-      const auto group = static_cast<size_t>(next - '0');
-      if (group < groups.size()) out += groups[group].str();
-      ++i;
-    } else if (text[i] == '$' && next == '$') {
-      out += '$';
-      ++i;
-    } else {
-      out += text[i];
-    }
-  }
-  return out;
-}
 
 SimScript parse_sim_script(const std::string& text, const std::string& origin) {
   const Json json = parse_json(text, origin);

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "signal_template.hpp"
 #include "yagi/runtime/system_interface.hpp"
 
 namespace yagi::runtime::backends {
@@ -45,9 +46,5 @@ struct SimScript {
 /// Throws std::runtime_error.
 SimScript parse_sim_script(const std::string& text, const std::string& origin);
 SimScript load_sim_script(const std::string& path);
-
-/// Replaces `$0`…`$9` in `text` by `groups` (missing groups are empty) and `$$` by `$`; any
-/// other `$` stays as it is.
-std::string substitute_groups(const std::string& text, const std::smatch& groups);
 
 }  // namespace yagi::runtime::backends
