@@ -35,6 +35,8 @@ if(TARGET yagi_runtime_tests)
   target_compile_definitions(yagi_runtime_tests PRIVATE
     YAGI_EXAMPLE_PLUGIN="$<TARGET_FILE:yagi_example_plugin>")
   add_dependencies(yagi_runtime_tests yagi_example_plugin)
+  # The ROS plug-in's mapping (ros_mapping_test.cpp) is validated without ROS.
+  target_link_libraries(yagi_runtime_tests PRIVATE yagi_ros_mapping)
 endif()
 
 # The shared conformance programs (shared/conformance beside the checkout), run end to end.
@@ -61,6 +63,7 @@ add_test(NAME docs.language_tour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/language_tour_test.sh $<TARGET_FILE:yagi>
     ${PROJECT_SOURCE_DIR})
 add_subdirectory(lsp)
+add_subdirectory(ros)
 
 # `yagi console`: scripted sessions on piped stdin, and the line editor on a pseudo terminal.
 add_test(NAME cli.console COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/console_test.sh
