@@ -10,7 +10,8 @@
 #   * the checks below (check_sample) test the final state and the signals of the trace.
 # A scenario samples/.../NAME.sim.json must be used by one of the header's commands.
 # Files that are only included by other samples carry the line `// sample: include-only`
-# in their header and are skipped.
+# in their header and are skipped. Commands with `--backend ros:` need a ROS master and a
+# robot node: tests/ros/ros_e2e_test.sh runs them, so they are skipped here.
 #
 # Usage: run_samples.sh YAGI_BINARY SOURCE_DIR
 set -uo pipefail
@@ -83,6 +84,12 @@ check_sample() {
       [ "$(count '^skill-exec-wait ppgoto' "$sigs")" -eq 4 ] || echo "not four drives"
       [ "$(count '^refbox-send MachineReport' "$sigs")" -eq 2 ] || echo "not two reports"
       ;;
+    samples/ros/delivery.y)
+      grep -qF 'delivered = {<"coffee", "office">, <"tea", "lab">};' <<<"$out" ||
+        echo "not both orders delivered"
+      grep -qF 'at = {<"dock">};' <<<"$out" || echo "not back at the dock"
+      [ "$(tail -n 1 <<<"$sigs")" = dock ] || echo "does not end docking"
+      ;;
     samples/rcll/production.y)
       grep -qF 'phase = {<"POST_GAME">};' <<<"$out" || echo "phase did not end"
       grep -qF 'holding = {};' <<<"$out" || echo "the robot still holds a puck"
@@ -111,6 +118,10 @@ for sample in "${programs[@]}"; do
     echo "FAIL $sample: no header command uses $base.sim.json"
   fi
   for command in "${commands[@]}"; do
+    if [[ "$command" == *"--backend ros:"* ]]; then
+      echo "skip $command (ROS: tests/ros/ros_e2e_test.sh)"
+      continue
+    fi
     read -ra words <<<"$command"
     problems=()
     if [ "${words[2]:-}" != "$sample" ]; then
