@@ -12,6 +12,16 @@ packages=(
   libtomlplusplus-dev pre-commit python3-jsonschema
   libedit-dev
 )
+# Optional: the ROS 1 plug-in (interpreter/plugins/ros, docs/ros.md) and its end-to-end test
+# (rosmaster, rospy and the message modules for the mock robot). Without them the plug-in is
+# not built and the test is skipped; YAGI_WITHOUT_ROS=1 leaves them out.
+ros_packages=(
+  libroscpp-dev libstd-msgs-dev libgeometry-msgs-dev libstd-srvs-dev
+  python3-rosmaster python3-rospy python3-std-msgs python3-geometry-msgs python3-std-srvs
+)
+if [ "${YAGI_WITHOUT_ROS:-0}" != 1 ]; then
+  packages+=("${ros_packages[@]}")
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -74,6 +74,8 @@ end proc
 place = {<"dock", "0", "0">, <"kitchen", "4", "1.5">, <"office", "2", "3.5">, <"lab", "-3", "2">};
 at = {<"dock">};
 read_battery();
+// Do not start a shift with less than a fifth of the battery (levels are percentages).
+test not (exists <$level> in battery such $level < "20");
 while shift_over == {} or exists <_, _> in orders do
   if exists <_, _> in orders then
     pick <$item, $room> from orders such
@@ -86,3 +88,6 @@ while shift_over == {} or exists <_, _> in orders do
 end while
 drive("dock");
 dock();
+// The shift's report.
+delivered;
+bumps;

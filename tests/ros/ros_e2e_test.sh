@@ -8,8 +8,9 @@
 #   * each way the robot can misbehave fails the action with a clear message, in bounded
 #     time: a service that does not exist, a reply that never comes, a reply without the
 #     bound key, a reply that is not JSON, a value that is not a number, a service that does
-#     not answer in time, a service that answers success = false, a signal no rule matches,
-#     a setting action whose rule binds nothing;
+#     not answer in time, a service that answers success = false, a reply topic published
+#     with another message type, a signal no rule matches, a setting action whose rule binds
+#     nothing;
 #   * a bad mapping is reported with the key, and `plugin:PATH.so:MAPPING` works too.
 #
 # Where ROS is missing (the plug-in not built, no rosmaster, no rospy) the test exits 77,
@@ -146,8 +147,10 @@ failing "service timeout" slow_service 10 \
 failing "service refuses" refused 10 \
   "ros: service /robot/refuse (signal 'refuse', signals[3].call) answered success = false: the dock is blocked"
 failing "no rule matches" unmatched 10 "ros: no rule of the mapping matches signal 'fly'"
+failing "reply of another type" wrong_type 10 \
+  "ros: no message on /robot/shift_over within 1 s after signal 'wrong type' (signals[4].reply); the topic is published as std_msgs/Empty, not std_msgs/String"
 failing "rule binds nothing" unbound 10 \
-  "ros: signals[4] (matching 'say hello') binds no \$v for the setting action unbound"
+  "ros: signals[5] (matching 'say hello') binds no \$v for the setting action unbound"
 grep -qx "goal 97 0" "$log" && grep -qx slow "$log" && ok ||
   fail "the mock robot did not see the failing requests: $(cat "$log")"
 

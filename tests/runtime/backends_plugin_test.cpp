@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 #include <sqlite3.h>
 
+#include <cstdlib>
 #include <stdexcept>
 
 #include "yagi/runtime/system_interface.hpp"
@@ -64,6 +65,22 @@ TEST_CASE("plugin: loading errors are clear") {
   CHECK_THROWS_WITH_AS(make_system_interface("plugin:" + kPlugin + ":bogus=1"),
                        doctest::Contains("failed to start: example plugin: unknown key 'bogus'"),
                        std::runtime_error);
+}
+
+TEST_CASE("backend factory: ros:MAPPING loads the bundled plug-in, or says where it looked") {
+  // This test binary has no ROS plug-in beside it.
+  unsetenv("YAGI_ROS_PLUGIN");
+  CHECK_THROWS_WITH_AS(make_system_interface("ros:robot.ros.json"),
+                       doctest::Contains("ros: cannot find libyagi_ros_plugin.so (looked in "),
+                       std::runtime_error);
+  // YAGI_ROS_PLUGIN names the library; the mapping is its CONFIG, and a start-up error is
+  // reported as the plug-in's own ("ros: WHY"), without the library's path.
+  setenv("YAGI_ROS_PLUGIN", kPlugin.c_str(), 1);
+  CHECK_THROWS_WITH_AS(make_system_interface("ros:robot.ros.json"),
+                       "ros: example plugin: expected key=value: robot.ros.json",
+                       std::runtime_error);
+  CHECK(make_system_interface("ros:$v=1") != nullptr);
+  unsetenv("YAGI_ROS_PLUGIN");
 }
 
 TEST_CASE("backend factory: unknown and malformed specifications") {

@@ -534,22 +534,27 @@ class RosRobot : public runtime::SystemInterface {
     connect_to_publishers();
   }
 
-  /// Waits (at most master_timeout) until every subscribed topic that somebody publishes is
-  /// connected, so that events and replies published right after start-up are not lost.
+  /// Waits (at most master_timeout) until every subscribed topic that somebody publishes
+  /// with our type is connected, so that events and replies published right after start-up
+  /// are not lost. (A publisher of another type is refused by roscpp: no use waiting.)
   void connect_to_publishers() {
     ros::master::V_TopicInfo topics;
     if (!ros::master::getTopics(topics)) return;
     std::vector<const ros::Subscriber*> waiting;
-    const auto published = [&](const std::string& topic) {
+    const auto published = [&](const std::string& topic, const MessageInfo& type) {
       const std::string resolved = ros::names::resolve(topic);
-      return std::any_of(topics.begin(), topics.end(),
-                         [&](const ros::master::TopicInfo& info) { return info.name == resolved; });
+      return std::any_of(topics.begin(), topics.end(), [&](const ros::master::TopicInfo& info) {
+        return info.name == resolved && info.datatype == type.type;
+      });
     };
-    for (const ros::Subscriber& subscriber : subscribers_) {
-      if (published(subscriber.getTopic())) waiting.push_back(&subscriber);
+    for (size_t i = 0; i < mapping_.events.size(); ++i) {
+      const EventRule& rule = mapping_.events[i];
+      if (published(rule.topic, *rule.type)) waiting.push_back(&subscribers_[i]);
     }
-    for (const auto& [topic, subscriber] : reply_subscribers_) {
-      if (published(topic)) waiting.push_back(&subscriber);
+    for (const SignalRule& rule : mapping_.signals) {
+      if (rule.reply && published(rule.reply->topic, *rule.reply->type)) {
+        waiting.push_back(&reply_subscribers_.at(rule.reply->topic));
+      }
     }
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(mapping_.master_timeout);

@@ -1,6 +1,6 @@
 // Actions that make the ROS plug-in fail, one per way a robot can misbehave; run one with
 // `yagi run failures.y --proc NAME --backend ros:failures.ros.json` (tests/ros/ros_e2e_test.sh).
-// yagi-lint: disable-file unused-action -- each action is run on its own with --proc
+// yagi-lint: disable-file unused-action effect-unmentioned-relation -- each action is run on its own with --proc
 
 fluent arrived[String];
 
@@ -49,4 +49,10 @@ end action
 action unbound() external ($v)
 effect: arrived += <$v>;
 signal: "say hello";
+end action
+
+// /robot/shift_over carries std_msgs/Empty; the mapping expects std_msgs/String there.
+action wrong_type() external ($v)
+effect: arrived += <$v>;
+signal: "wrong type";
 end action

@@ -36,9 +36,14 @@ std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec) 
   }
   if (kind == "ros" && rest.starts_with(':') && !argument.empty()) {
     // The ROS plug-in ships with yagi (docs/ros.md); the argument is its mapping file.
-    const std::string plugin = backends::find_bundled_plugin(
-        "libyagi_ros_plugin.so", "YAGI_ROS_PLUGIN",
-        "; it is built only where the ROS development packages are installed (docs/ros.md)");
+    std::string plugin;
+    try {
+      plugin = backends::find_bundled_plugin(
+          "libyagi_ros_plugin.so", "YAGI_ROS_PLUGIN",
+          "; it is built only where the ROS development packages are installed (docs/ros.md)");
+    } catch (const std::runtime_error& error) {
+      throw std::runtime_error(std::string("ros: ") + error.what());
+    }
     try {
       return backends::load_plugin(plugin, argument);
     } catch (const std::runtime_error& error) {

@@ -111,8 +111,8 @@ std::string find_bundled_plugin(const std::string& file_name, const std::string&
     }
   }
   throw std::runtime_error("cannot find " + file_name + " (looked in " +
-                           (tried.empty() ? "no place: the executable is unknown" : tried) + "; " +
-                           variable + " names it explicitly)" + missing_hint);
+                           (tried.empty() ? "no place: the executable is unknown" : tried) +
+                           "; set " + variable + " to its path)" + missing_hint);
 }
 
 }  // namespace yagi::runtime::backends
