@@ -96,8 +96,7 @@ class MockRobot:
         self.log(f"goal {goal.x:g} {goal.y:g}")
         if not self.bumped:
             self.bumped = True
-            self.publish_when_connected(self.bumper, Point(1.5, -0.5, 0.0))
-            self.log("bump 1.5 -0.5")
+            threading.Thread(target=self.bump, daemon=True).start()
         if goal.x == 99:
             return  # never answered: the action times out
         if goal.x == 98:
@@ -108,6 +107,11 @@ class MockRobot:
             reply = json.dumps({"room": ROOMS.get((goal.x, goal.y), "unknown")})
         time.sleep(0.05)  # driving
         self.arrived.publish(String(reply))
+
+    def bump(self):
+        """On its own thread: a goal's reply must not wait for the bumper's subscriber."""
+        self.publish_when_connected(self.bumper, Point(1.5, -0.5, 0.0))
+        self.log("bump 1.5 -0.5")
 
     def on_say(self, message):
         self.log(f"say {message.data}")
