@@ -11,6 +11,7 @@ packages=(
   clang-format python3
   libtomlplusplus-dev pre-commit python3-jsonschema
   libedit-dev
+  neovim
 )
 # Optional: the ROS 1 plug-in (interpreter/plugins/ros, docs/ros.md) and its end-to-end test
 # (rosmaster, rospy and the message modules for the mock robot). Without them the plug-in is
