@@ -13,8 +13,9 @@ file(GLOB YAGI_LSP_SERVER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM YAGI_LSP_SERVER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(yagi_lsp_server STATIC ${YAGI_LSP_SERVER_SOURCES})
 target_include_directories(yagi_lsp_server PUBLIC src)
+find_package(Threads REQUIRED)  # the workspace scan runs on a background thread
 target_link_libraries(yagi_lsp_server PUBLIC yagi_lsp_protocol yagi_core yagi_lint yagi_format
-  PRIVATE yagi_warnings)
+  Threads::Threads PRIVATE yagi_warnings)
 # The repository's docs/ is the default target of diagnostics' codeDescription links.
 target_compile_definitions(yagi_lsp_server PRIVATE YAGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

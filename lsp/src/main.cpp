@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 #include <string>
 
 #include "check_mode.hpp"
@@ -19,8 +20,10 @@ int main(int argc, char** argv) {
     std::cerr << usage;
     return 2;
   }
-  yagi::lsp::protocol::Dispatcher dispatcher([](const nlohmann::json& message) {
+  std::mutex output;  // the workspace scan thread notifies too
+  yagi::lsp::protocol::Dispatcher dispatcher([&output](const nlohmann::json& message) {
     const std::string framed = yagi::lsp::protocol::frame(message.dump());
+    const std::lock_guard<std::mutex> lock(output);
     std::fwrite(framed.data(), 1, framed.size(), stdout);
     std::fflush(stdout);
   });

@@ -1,11 +1,15 @@
 #include "server.hpp"
 
 #include "completion.hpp"
+#include "cross_file.hpp"
 #include "folding.hpp"
 #include "formatting.hpp"
 #include "hover.hpp"
 #include "navigation.hpp"
+#include "rename.hpp"
 #include "symbols.hpp"
+#include "uri.hpp"
+#include "workspace_symbols.hpp"
 
 namespace yagi::lsp {
 namespace {
@@ -33,6 +37,37 @@ const json& text_document(const json& params) {
   return params["textDocument"];
 }
 
+/// The workspace roots (`workspaceFolders`, else `rootUri`, else `rootPath`) and whether
+/// the client takes `documentChanges` in a WorkspaceEdit.
+void read_workspace_params(const json& params, std::vector<std::string>& roots,
+                           bool& document_changes) {
+  roots.clear();
+  const auto folders = params.find("workspaceFolders");
+  if (folders != params.end() && folders->is_array()) {
+    for (const json& folder : *folders) {
+      if (folder.is_object() && folder.contains("uri") && folder["uri"].is_string()) {
+        roots.push_back(path_of_uri(folder["uri"].get<std::string>()));
+      }
+    }
+  }
+  if (roots.empty() && params.contains("rootUri") && params["rootUri"].is_string()) {
+    roots.push_back(path_of_uri(params["rootUri"].get<std::string>()));
+  }
+  if (roots.empty() && params.contains("rootPath") && params["rootPath"].is_string()) {
+    roots.push_back(params["rootPath"].get<std::string>());
+  }
+  std::erase_if(roots, [](const std::string& root) { return root.empty() || root[0] != '/'; });
+  const json* caps = &params;
+  for (const char* key : {"capabilities", "workspace", "workspaceEdit", "documentChanges"}) {
+    if (!caps->is_object() || !caps->contains(key)) {
+      caps = nullptr;
+      break;
+    }
+    caps = &(*caps)[key];
+  }
+  document_changes = caps != nullptr && caps->is_boolean() && caps->get<bool>();
+}
+
 }  // namespace
 
 Server::Server(protocol::Dispatcher& dispatcher)
@@ -58,7 +93,8 @@ Server::Server(protocol::Dispatcher& dispatcher)
     if (p.contains("context")) {
       include_declaration = p["context"].value("includeDeclaration", true);
     }
-    return references(workspace_.analysis(doc), offset(doc, p), include_declaration, encoding_);
+    return workspace_references(workspace_, index_, doc, offset(doc, p), include_declaration,
+                                encoding_);
   });
   dispatcher_.on_request("textDocument/documentHighlight", [this](const json& p) {
     const Document& doc = document(p);
@@ -77,6 +113,24 @@ Server::Server(protocol::Dispatcher& dispatcher)
   dispatcher_.on_request("textDocument/formatting", [this](const json& p) {
     return format_document(document(p), p.value("options", json::object()), encoding_);
   });
+  dispatcher_.on_request("textDocument/prepareRename", [this](const json& p) {
+    const Document& doc = document(p);
+    return prepare_rename(workspace_.analysis(doc), offset(doc, p), encoding_);
+  });
+  dispatcher_.on_request("textDocument/rename", [this](const json& p) {
+    const Document& doc = document(p);
+    return rename(workspace_, index_, doc, offset(doc, p), p.at("newName").get<std::string>(),
+                  encoding_, client_document_changes_);
+  });
+  dispatcher_.on_request("workspace/symbol", [this](const json& p) {
+    return workspace_symbols(workspace_, index_, p.value("query", std::string()), encoding_);
+  });
+  dispatcher_.on_notification("initialized", [this](const json&) { start_workspace_scan(); });
+  dispatcher_.on_notification("workspace/didChangeWatchedFiles",
+                              [this](const json& p) { did_change_watched_files(p); });
+  dispatcher_.on_notification("textDocument/didSave", [this](const json& p) {
+    index_.update(path_of_uri(text_document(p).at("uri").get<std::string>()));
+  });
 }
 
 json Server::capabilities(const json& params, protocol::PositionEncoding encoding) {
@@ -86,7 +140,8 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
     links_.base = options["docsBaseUrl"].get<std::string>();
     if (!links_.base.empty() && links_.base.back() != '/') links_.base += '/';
   }
-  return json{{"textDocumentSync", {{"openClose", true}, {"change", 2}}},
+  read_workspace_params(params, workspace_roots_, client_document_changes_);
+  return json{{"textDocumentSync", {{"openClose", true}, {"change", 2}, {"save", true}}},
               {"hoverProvider", true},
               {"definitionProvider", true},
               {"referencesProvider", true},
@@ -94,7 +149,9 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
               {"documentSymbolProvider", true},
               {"foldingRangeProvider", true},
               {"documentFormattingProvider", true},
-              {"completionProvider", {{"triggerCharacters", {"$"}}}}};
+              {"completionProvider", {{"triggerCharacters", {"$"}}}},
+              {"renameProvider", {{"prepareProvider", true}}},
+              {"workspaceSymbolProvider", true}};
 }
 
 Document& Server::document(const json& params) {
@@ -147,6 +204,26 @@ void Server::did_close(const json& params) {
   dispatcher_.notify("textDocument/publishDiagnostics",
                      {{"uri", uri}, {"diagnostics", json::array()}});
   if (!path.empty()) publish_dependents(path);  // they read the file from disk now
+}
+
+void Server::start_workspace_scan() {
+  if (workspace_roots_.empty()) return;
+  index_.start(workspace_roots_, encoding_, [this](const ScanSummary& summary) {
+    json params = {{"files", summary.files}};
+    if (summary.capped) params["capped"] = summary.cap;
+    dispatcher_.notify("yagi/workspaceIndexed", std::move(params));
+  });
+}
+
+void Server::did_change_watched_files(const json& params) {
+  for (const json& change : params.at("changes")) {
+    const std::string path = path_of_uri(change.at("uri").get<std::string>());
+    if (change.value("type", 0) == 3) {  // FileChangeType.Deleted
+      index_.remove(path);
+    } else {  // Created (1), Changed (2)
+      index_.update(path);
+    }
+  }
 }
 
 void Server::publish(const Document& document) {

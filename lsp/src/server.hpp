@@ -6,6 +6,7 @@
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
 #include "workspace.hpp"
+#include "workspace_index.hpp"
 
 namespace yagi::lsp {
 
@@ -19,6 +20,10 @@ class Server {
   void did_change(const json& params);
   void did_close(const json& params);
   void publish(const Document& document);
+  /// `initialized`: starts the workspace scan of the roots `initialize` named.
+  void start_workspace_scan();
+  /// workspace/didChangeWatchedFiles: updates the workspace index.
+  void did_change_watched_files(const json& params);
   /// Republishes the open documents that include the file at `path` (it changed).
   void publish_dependents(const std::string& path);
 
@@ -31,6 +36,9 @@ class Server {
   Workspace workspace_;
   DocsLinks links_;
   Encoding encoding_ = Encoding::kUtf16;
+  std::vector<std::string> workspace_roots_;  // from rootUri / workspaceFolders
+  bool client_document_changes_ = false;      // WorkspaceEdit.documentChanges supported
+  WorkspaceIndex index_;                      // last: its scan thread stops first
 };
 
 }  // namespace yagi::lsp

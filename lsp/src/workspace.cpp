@@ -23,6 +23,12 @@ Document* Workspace::find(const std::string& uri) {
   return it == documents_.end() ? nullptr : it->second.get();
 }
 
+std::vector<const Document*> Workspace::documents() const {
+  std::vector<const Document*> out;
+  for (const auto& [uri, doc] : documents_) out.push_back(doc.get());
+  return out;
+}
+
 std::vector<Document*> Workspace::dependents(const std::string& path) {
   std::vector<Document*> out;
   for (const auto& [uri, cached] : cache_) {

@@ -19,6 +19,8 @@ class Workspace {
   void close(const std::string& uri);
   /// The open document, or nullptr.
   Document* find(const std::string& uri);
+  /// Every open document, in URI order.
+  std::vector<const Document*> documents() const;
   /// Call after editing a document.
   void changed() { ++generation_; }
 

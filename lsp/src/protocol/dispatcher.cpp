@@ -124,7 +124,7 @@ void Dispatcher::handle_notification(const Message& message) {
     if (message.params.is_object() && message.params.contains("id")) cancel(message.params["id"]);
     return;
   }
-  if (!initialized_ || shutdown_ || message.method == "initialized") return;
+  if (!initialized_ || shutdown_) return;
   const auto handler = notifications_.find(message.method);
   if (handler == notifications_.end()) return;  // unknown notifications are ignored
   try {
