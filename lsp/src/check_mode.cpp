@@ -11,6 +11,7 @@
 #include "formatting.hpp"
 #include "hover.hpp"
 #include "navigation.hpp"
+#include "rename.hpp"
 #include "symbols.hpp"
 #include "uri.hpp"
 #include "workspace.hpp"
@@ -42,7 +43,8 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
   for (const json& item : completions["items"]) labels.push_back(item["label"]);
   report["completionAtEnd"] = labels;
 
-  // Hover, definition, references and highlights at the first occurrence of each symbol.
+  // Hover, definition, references, highlights and prepareRename at the first occurrence of each
+  // symbol.
   json symbols = json::array();
   std::set<sema::SymbolId> seen;
   for (ast::NodeId id = 1; id <= analysis.program.node_count; ++id) {
@@ -58,7 +60,8 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
                        {"hover", hover(analysis, at, kEncoding)},
                        {"definition", definition(analysis, at, kEncoding)},
                        {"references", references(analysis, at, true, kEncoding)},
-                       {"documentHighlight", document_highlight(analysis, at, kEncoding)}});
+                       {"documentHighlight", document_highlight(analysis, at, kEncoding)},
+                       {"prepareRename", prepare_rename(analysis, at, kEncoding)}});
   }
   report["symbols"] = symbols;
   out << report.dump(2) << "\n";

@@ -16,6 +16,7 @@ assert [s["name"] for s in report["documentSymbol"]] == ["greeted", "greet"]
 greeted = next(s for s in report["symbols"] if s["name"] == "greeted")
 assert "Everyone greeted so far." in greeted["hover"]["contents"]["value"]
 assert len(greeted["references"]) == 5, greeted["references"]
+assert greeted["prepareRename"]["placeholder"] == "greeted", greeted["prepareRename"]
 assert "greet" in report["completionAtEnd"]
 PY
 if "$lsp" --check "$repo/no/such/file.y" 2>/dev/null; then

@@ -268,3 +268,26 @@ TEST_CASE("prepareRename: range and placeholder; keywords, literals and whitespa
   CHECK(prepare_rename(a, at(kLib, "Greets"), Encoding::kUtf16).is_null());       // a comment
   CHECK(prepare_rename(a, 100000, Encoding::kUtf16).is_null());                   // past the end
 }
+
+TEST_CASE("rename: a program with syntax errors renames what resolved") {
+  Workspace ws;
+  WorkspaceIndex index;
+  const std::string text =
+      "fluent f[String];\n"
+      "proc p($x)\n"
+      "  f += <$x>;\n"
+      "  if then\n"  // broken
+      "end proc\n"
+      "f = {<\"a\">;\n";  // broken
+  const Document& doc = ws.open("untitled:broken", 1, text);
+  const json edit = rename(ws, index, doc, at(text, "f["), "g", Encoding::kUtf16, false);
+  const json& edits = edit["changes"]["untitled:broken"];
+  CHECK(edits.size() >= 2);
+  for (const json& e : edits) CHECK(e["newText"] == "g");
+  CHECK(refusal([&] {
+          rename(ws, index, doc, at(text, "then"), "g", Encoding::kUtf16, false);
+        }).find("no relation") != std::string::npos);
+  CHECK(refusal([&] {
+          prepare_rename(ws.analysis(doc), at(text, "then"), Encoding::kUtf16);
+        }).find("`then` is a keyword") != std::string::npos);
+}
