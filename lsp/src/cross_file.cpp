@@ -1,10 +1,11 @@
 #include "cross_file.hpp"
 
-#include <algorithm>
+#include <cstdint>
 #include <set>
 #include <tuple>
 
 #include "lookup.hpp"
+#include "protocol/log.hpp"
 #include "uri.hpp"
 #include "yagi/frontend/overlay_loader.hpp"
 
@@ -77,7 +78,11 @@ ProgramSet programs_sharing(Workspace& workspace, const WorkspaceIndex& index,
   // (The declaring file's own program is part of every includer's, so it is not searched.)
   const std::vector<std::string> roots = index.includers(key.path, overrides);
   for (const std::string& root : roots) {
-    if (out.analyses.size() >= max_programs) break;
+    if (out.analyses.size() >= max_programs) {
+      protocol::log_line("searched " + std::to_string(max_programs) + " of the " +
+                         std::to_string(roots.size() + 1) + " programs that include " + key.path);
+      break;
+    }
     if (root == own.source().path) continue;
     const auto it = open_by_path.find(root);
     if (it != open_by_path.end()) {
@@ -119,7 +124,7 @@ json workspace_references(Workspace& workspace, const WorkspaceIndex& index,
   const std::optional<OccurrenceAt> at = occurrence_at(analysis, offset);
   if (!at) return nullptr;
   const SymbolKey key = key_of(analysis, *at->symbol);
-  const ProgramSet programs = programs_sharing(workspace, index, document, key);
+  const ProgramSet programs = programs_sharing(workspace, index, document, key, 1000);
   json out = json::array();
   for (const SymbolOccurrence& o : occurrences(programs, key)) {
     if (!include_declaration && o.declaration) continue;

@@ -6,6 +6,7 @@
 // disk). References and rename search them all, so a fluent declared in `common.y` is found
 // in `a.y` and `b.y` that both `@include "common.y"`.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,10 +38,10 @@ struct ProgramSet {
 };
 
 /// The document's program, then the programs of the workspace files that include the file
-/// declaring `key` (at most `max_programs` in all).
+/// declaring `key` (at most `max_programs` in all; reaching it is logged).
 ProgramSet programs_sharing(Workspace& workspace, const WorkspaceIndex& index,
                             const Document& document, const SymbolKey& key,
-                            size_t max_programs = 200);
+                            size_t max_programs = SIZE_MAX);
 
 struct SymbolOccurrence {
   const SourceFile* file = nullptr;
@@ -52,7 +53,8 @@ struct SymbolOccurrence {
 /// order (document order, includes where they stand), then what the other programs add.
 std::vector<SymbolOccurrence> occurrences(const ProgramSet& programs, const SymbolKey& key);
 
-/// textDocument/references over the workspace (`context.includeDeclaration` honoured).
+/// textDocument/references over the workspace (`context.includeDeclaration` honoured), in at
+/// most 1,000 programs. (Rename searches every program: a partial rename would break code.)
 json workspace_references(Workspace& workspace, const WorkspaceIndex& index,
                           const Document& document, uint32_t offset, bool include_declaration,
                           Encoding encoding);
