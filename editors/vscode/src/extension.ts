@@ -83,6 +83,9 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
   const run = { command: resolved.command, args: server.args, transport: TransportKind.stdio };
   const serverOptions: ServerOptions = { run, debug: run };
   const settings = readSettings((k, d) => vscode.workspace.getConfiguration('yagi').get(k, d));
+  // The server's workspace index follows created, changed and deleted YAGI files.
+  const yagiFiles = vscode.workspace.createFileSystemWatcher('**/*.{y,yagi}');
+  context.subscriptions.push(yagiFiles);
   const clientOptions: LanguageClientOptions = {
     documentSelector: [
       { scheme: 'file', language: YAGI },
@@ -91,7 +94,7 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
     initializationOptions: initializationOptions(settings),
     outputChannel,
     revealOutputChannelOn: RevealOutputChannelOn.Never,
-    synchronize: { configurationSection: 'yagi' },
+    synchronize: { configurationSection: 'yagi', fileEvents: yagiFiles },
   };
   client = new LanguageClient('yagi', 'YAGI Language Server', serverOptions, clientOptions);
   context.subscriptions.push(
