@@ -12,6 +12,7 @@
 #include "hover.hpp"
 #include "navigation.hpp"
 #include "rename.hpp"
+#include "semantic_tokens.hpp"
 #include "symbols.hpp"
 #include "uri.hpp"
 #include "workspace.hpp"
@@ -42,6 +43,7 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
   json labels = json::array();
   for (const json& item : completions["items"]) labels.push_back(item["label"]);
   report["completionAtEnd"] = labels;
+  report["semanticTokens"] = encode_tokens(semantic_tokens(analysis, kEncoding));
 
   // Hover, definition, references, highlights and prepareRename at the first occurrence of each
   // symbol.

@@ -9,6 +9,8 @@
 #include "hover.hpp"
 #include "navigation.hpp"
 #include "rename.hpp"
+#include "selection_range.hpp"
+#include "signature_help.hpp"
 #include "symbols.hpp"
 #include "uri.hpp"
 #include "workspace_symbols.hpp"
@@ -115,6 +117,36 @@ Server::Server(protocol::Dispatcher& dispatcher)
   dispatcher_.on_request("textDocument/formatting", [this](const json& p) {
     return format_document(document(p), p.value("options", json::object()), encoding_);
   });
+  dispatcher_.on_request("textDocument/semanticTokens/full", [this](const json& p) {
+    const Document& doc = document(p);
+    return semantic_tokens_.full(doc.uri(), workspace_.analysis(doc), encoding_);
+  });
+  dispatcher_.on_request("textDocument/semanticTokens/full/delta", [this](const json& p) {
+    const Document& doc = document(p);
+    return semantic_tokens_.delta(doc.uri(), p.value("previousResultId", std::string()),
+                                  workspace_.analysis(doc), encoding_);
+  });
+  dispatcher_.on_request("textDocument/semanticTokens/range", [this](const json& p) {
+    const Document& doc = document(p);
+    if (!p.contains("range")) {
+      throw RequestError(ErrorCode::kInvalidParams, "params.range is missing");
+    }
+    const ByteRange bytes{
+        doc.lines().offset(doc.text(), from_position(p["range"].at("start")), encoding_),
+        doc.lines().offset(doc.text(), from_position(p["range"].at("end")), encoding_)};
+    return SemanticTokensCache::range(workspace_.analysis(doc), bytes, encoding_);
+  });
+  dispatcher_.on_request("textDocument/selectionRange", [this](const json& p) {
+    const Document& doc = document(p);
+    if (!p.contains("positions") || !p["positions"].is_array()) {
+      throw RequestError(ErrorCode::kInvalidParams, "params.positions is missing");
+    }
+    return selection_ranges(doc, p["positions"], encoding_);
+  });
+  dispatcher_.on_request("textDocument/signatureHelp", [this](const json& p) {
+    const Document& doc = document(p);
+    return signature_help(workspace_.analysis(doc), doc, offset(doc, p));
+  });
   dispatcher_.on_request("textDocument/prepareRename", [this](const json& p) {
     const Document& doc = document(p);
     return prepare_rename(workspace_.analysis(doc), offset(doc, p), encoding_);
@@ -156,6 +188,9 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
               {"foldingRangeProvider", true},
               {"documentFormattingProvider", true},
               {"completionProvider", {{"triggerCharacters", {"$"}}}},
+              {"semanticTokensProvider", semantic_tokens_options()},
+              {"selectionRangeProvider", true},
+              {"signatureHelpProvider", signature_help_options()},
               {"renameProvider", {{"prepareProvider", true}}},
               {"workspaceSymbolProvider", true}};
 }
@@ -247,6 +282,7 @@ void Server::did_close(const json& params) {
   workspace_.close(uri);
   dispatcher_.timers().cancel("diagnostics " + uri);
   published_.erase(uri);
+  semantic_tokens_.forget(uri);
   dispatcher_.notify("textDocument/publishDiagnostics",
                      {{"uri", uri}, {"diagnostics", json::array()}});
   if (!path.empty()) publish_dependents(path);  // they read the file from disk now

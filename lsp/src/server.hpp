@@ -10,6 +10,7 @@
 
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
+#include "semantic_tokens.hpp"
 #include "workspace.hpp"
 #include "workspace_index.hpp"
 
@@ -54,6 +55,7 @@ class Server {
   /// The semantic and lint findings last published for each open document (by URI), kept
   /// in step with its edits.
   std::map<std::string, std::vector<LspDiagnostic>> published_;
+  SemanticTokensCache semantic_tokens_;
   std::vector<std::string> workspace_roots_;  // from rootUri / workspaceFolders
   bool client_document_changes_ = false;      // WorkspaceEdit.documentChanges supported
   WorkspaceIndex index_;                      // last: its scan thread stops first

@@ -7,8 +7,14 @@ import { autoLanguageFor, toggledLanguage } from '../languageSwitch';
 import { fixtures, repoRoot, yFilesUnder } from './paths';
 
 const samples = yFilesUnder(path.join(repoRoot, 'samples'));
-const testPrograms = yFilesUnder(path.join(repoRoot, 'tests'));
-const bisonFiles = yFilesUnder(path.join(fixtures, 'bison'));
+// A `bison` directory under tests/ holds Bison grammars that tools must leave alone (the
+// language server's workspace scan fixture): they are checked as Bison, not as YAGI.
+const inBisonDirectory = (f: string) => f.split(path.sep).includes('bison');
+const testPrograms = yFilesUnder(path.join(repoRoot, 'tests')).filter((f) => !inBisonDirectory(f));
+const bisonFiles = [
+  ...yFilesUnder(path.join(fixtures, 'bison')),
+  ...yFilesUnder(path.join(repoRoot, 'tests')).filter(inBisonDirectory),
+];
 
 test('the repository samples exist (the test would be vacuous otherwise)', () => {
   assert.ok(samples.length >= 5, `found ${samples.length} samples`);
