@@ -11,6 +11,7 @@
 #include "formatting.hpp"
 #include "hover.hpp"
 #include "navigation.hpp"
+#include "rename.hpp"
 #include "semantic_tokens.hpp"
 #include "symbols.hpp"
 #include "uri.hpp"
@@ -44,7 +45,8 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
   report["completionAtEnd"] = labels;
   report["semanticTokens"] = encode_tokens(semantic_tokens(analysis, kEncoding));
 
-  // Hover, definition, references and highlights at the first occurrence of each symbol.
+  // Hover, definition, references, highlights and prepareRename at the first occurrence of each
+  // symbol.
   json symbols = json::array();
   std::set<sema::SymbolId> seen;
   for (ast::NodeId id = 1; id <= analysis.program.node_count; ++id) {
@@ -60,7 +62,8 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
                        {"hover", hover(analysis, at, kEncoding)},
                        {"definition", definition(analysis, at, kEncoding)},
                        {"references", references(analysis, at, true, kEncoding)},
-                       {"documentHighlight", document_highlight(analysis, at, kEncoding)}});
+                       {"documentHighlight", document_highlight(analysis, at, kEncoding)},
+                       {"prepareRename", prepare_rename(analysis, at, kEncoding)}});
   }
   report["symbols"] = symbols;
   out << report.dump(2) << "\n";

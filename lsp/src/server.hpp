@@ -14,6 +14,7 @@
 #include "semantic_tokens.hpp"
 #include "settings.hpp"
 #include "workspace.hpp"
+#include "workspace_index.hpp"
 
 namespace yagi::lsp {
 
@@ -34,6 +35,10 @@ class Server {
   void publish_syntax_now(const Document& document);
   /// Publishes `document` in full after the debounce delay (at once when the delay is 0).
   void schedule_publish(const Document& document);
+  /// `initialized`: starts the workspace scan of the roots `initialize` named.
+  void start_workspace_scan();
+  /// workspace/didChangeWatchedFiles: updates the workspace index.
+  void did_change_watched_files(const json& params);
   /// Republishes the open documents that include the file at `path` (it changed).
   void publish_dependents(const std::string& path);
 
@@ -65,6 +70,9 @@ class Server {
   Settings settings_;
   std::string root_path_;                // the workspace root, for a relative lint.configPath
   std::set<std::string> config_errors_;  // the ones already shown
+  std::vector<std::string> workspace_roots_;  // from rootUri / workspaceFolders
+  bool client_document_changes_ = false;      // WorkspaceEdit.documentChanges supported
+  WorkspaceIndex index_;                      // last: its scan thread stops first
 };
 
 }  // namespace yagi::lsp
