@@ -64,6 +64,7 @@ add_test(NAME docs.language_tour
     ${PROJECT_SOURCE_DIR})
 add_subdirectory(lsp)
 add_subdirectory(ros)
+add_subdirectory(fuzz)
 
 # `yagi console`: scripted sessions on piped stdin, and the line editor on a pseudo terminal.
 add_test(NAME cli.console COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/console_test.sh

@@ -50,8 +50,20 @@ std::optional<ByteEdit> Document::apply_change(const std::optional<TextRange>& r
   edit.start_point = point_of(lines_, old_text, begin);
   edit.old_end_point = point_of(lines_, old_text, end);
   edit.new_end_point = point_after(edit.start_point, text);
+  // Tree-sitter's error recovery can come out differently when it reuses subtrees of an
+  // erroneous tree (found by the `edits` fuzz target, docs/reliability.md): then the
+  // diagnostics of an edited buffer would differ from those of the same text opened afresh.
+  // So only clean-to-clean edits are incremental; around syntax errors the text is parsed
+  // from scratch (YAGI files are small: a full parse takes well under a millisecond).
+  const bool had_errors = tree_.has_errors();
   ts_tree_edit(tree_.raw(), &edit);
-  tree_ = syntax::SyntaxTree::reparse(tree_, std::move(new_text));
+  if (had_errors) {
+    tree_ = syntax::SyntaxTree::parse(std::move(new_text));
+  } else {
+    syntax::SyntaxTree reparsed = syntax::SyntaxTree::reparse(tree_, new_text);
+    tree_ = reparsed.has_errors() ? syntax::SyntaxTree::parse(std::move(new_text))
+                                  : std::move(reparsed);
+  }
   lines_ = LineIndex(tree_.text());
   return ByteEdit{edit.start_byte, edit.old_end_byte, edit.new_end_byte};
 }
