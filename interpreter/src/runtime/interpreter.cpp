@@ -31,6 +31,10 @@ Outcome Interpreter::run_extension(const frontend::Program& program,
 
 const State& Interpreter::state() const { return impl_->driver.state(); }
 
+const std::map<std::string, Value, std::less<>>& Interpreter::globals() const {
+  return impl_->driver.globals();
+}
+
 std::string Interpreter::format_state() const {
   return engine::format_state(impl_->driver.info(), impl_->driver.state());
 }

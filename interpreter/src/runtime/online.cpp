@@ -1,5 +1,6 @@
 #include "online.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -58,16 +59,20 @@ void OnlineDriver::start() {
   options_.store->commit(live_.state, filled);
 }
 
-Outcome OnlineDriver::run() { return run_items(0); }
+Outcome OnlineDriver::run() { return run_items(0, program_->items.size()); }
 
-Outcome OnlineDriver::run_items(size_t first) {
+Outcome OnlineDriver::run_prefix(size_t end) {
+  return run_items(0, std::min(end, program_->items.size()));
+}
+
+Outcome OnlineDriver::run_items(size_t first, size_t end) {
   try {
     start();
   } catch (const std::exception& error) {
     return failed(ExecError(error.what(), {}), {});
   }
   const std::vector<const ast::Item*>& items = program_->items;
-  for (size_t i = first; i < items.size(); ++i) {
+  for (size_t i = first; i < end; ++i) {
     const auto* statement = std::get_if<ast::Statement>(&items[i]->node);
     if (statement == nullptr) continue;  // declarations take effect by being in the model
     Outcome outcome = execute(Kont::statement(*statement));
@@ -117,7 +122,7 @@ Outcome OnlineDriver::run_extension(const frontend::Program& program,
   program_ = &program;
   info_.emplace(std::move(next));
   while (live_.state.size() < info_->relations().size()) live_.state.add_relation();
-  return run_items(first_item);
+  return run_items(first_item, program_->items.size());
 }
 
 Outcome OnlineDriver::call(const std::string& name, const std::vector<Value>& arguments) {

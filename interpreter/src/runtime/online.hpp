@@ -26,6 +26,8 @@ class OnlineDriver final : public World {
                SystemInterface& system, RunOptions options);
 
   Outcome run();
+  /// Runs the top-level statements of items[0, end) only (runtime::initial_state()).
+  Outcome run_prefix(size_t end);
   Outcome call(const std::string& name, const std::vector<Value>& arguments);
   /// Adopts a program that extends the current one (Interpreter::run_extension) and runs its
   /// top-level statements from `first_item` on.
@@ -33,6 +35,7 @@ class OnlineDriver final : public World {
                         size_t first_item);
 
   const State& state() const { return live_.state; }
+  const Globals& globals() const { return live_.globals; }
   const ProgramInfo& info() const { return *info_; }
   uint64_t steps() const { return steps_; }
   uint64_t search_states() const { return search_states_; }
@@ -51,8 +54,8 @@ class OnlineDriver final : public World {
   /// step budget: each run(), call() and run_extension() is bounded on its own, so a console
   /// session's inputs stay independent.
   void start();
-  /// Runs the top-level statements from items[first] on; stops at the first that fails.
-  Outcome run_items(size_t first);
+  /// Runs the top-level statements of items[first, end); stops at the first that fails.
+  Outcome run_items(size_t first, size_t end);
   /// Runs `first` (a top-level statement or a call) until its continuation is done.
   Outcome execute(Kont first);
   Outcome failed(const ExecError& error, const SourceRange& fallback);

@@ -107,6 +107,8 @@ class Interpreter {
                         size_t first_item);
 
   const State& state() const;
+  /// The global variables (top-level `$x = v;`), names without `$`.
+  const std::map<std::string, Value, std::less<>>& globals() const;
   /// Every relation, one line each, in declaration order, as a valid YAGI assignment with
   /// tuples sorted: `at = {<"Pk1", "Out">, <"Pk2", "Out">};` and `done = {};`.
   std::string format_state() const;

@@ -7,8 +7,11 @@
 // docs/system-interface.md documents the contract and each backend.
 
 #include <cstdint>
+#include <istream>
 #include <map>
 #include <memory>
+#include <optional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,6 +62,22 @@ class SystemInterface {
 /// "process:COMMAND", "plugin:PATH.so[:CONFIG]". Throws std::runtime_error with a clear
 /// message for an unknown kind or a backend that cannot start.
 std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec);
+
+/// Where the `console` backend reads answers and writes signals and prompts, for embedders
+/// that must keep the process's stdin and stdout (a language server's channel) untouched.
+struct ConsoleStreams {
+  std::istream* input = nullptr;
+  std::ostream* signals = nullptr;
+  std::ostream* prompts = nullptr;
+};
+
+/// Like make_system_interface(spec), with the `console` backend on `console`'s streams.
+std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
+                                                       const ConsoleStreams& console);
+
+/// The sim scenario beside a program, by the samples' convention: `NAME.sim.json` in the
+/// directory of `NAME.y` (`elevator.y` → `elevator.sim.json`). nullopt when there is none.
+std::optional<std::string> scenario_beside(const std::string& program_path);
 
 }  // namespace yagi::runtime
 

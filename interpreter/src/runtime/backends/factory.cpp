@@ -1,5 +1,6 @@
 // make_system_interface: the `--backend` specification → a backend.
 
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
@@ -12,6 +13,11 @@
 namespace yagi::runtime {
 
 std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec) {
+  return make_system_interface(spec, ConsoleStreams{&std::cin, &std::cerr, &std::cerr});
+}
+
+std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
+                                                       const ConsoleStreams& console) {
   // The kind ends at the first ':' (or, for process options, at the '[').
   const size_t end = spec.find_first_of(":[");
   const std::string kind = spec.substr(0, end);
@@ -20,7 +26,8 @@ std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec) 
   if (kind == "console" && rest.empty()) {
     // Signals and prompts share stderr: stdout stays the program's own output (`F;`, the
     // printed state), so `yagi run … < answers > out` captures exactly that.
-    return std::make_unique<backends::ConsoleSystemInterface>(std::cin, std::cerr, std::cerr);
+    return std::make_unique<backends::ConsoleSystemInterface>(*console.input, *console.signals,
+                                                              *console.prompts);
   }
   if (kind == "sim" && rest.starts_with(':') && !argument.empty()) {
     return std::make_unique<backends::SimSystemInterface>(backends::load_sim_script(argument));
@@ -40,6 +47,17 @@ std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec) 
   }
   throw std::runtime_error("unknown backend '" + kind +
                            "'; expected console, sim:FILE, process:COMMAND or plugin:PATH");
+}
+
+std::optional<std::string> scenario_beside(const std::string& program_path) {
+  namespace fs = std::filesystem;
+  const fs::path program(program_path);
+  if (!program.has_filename()) return std::nullopt;
+  fs::path scenario = program;
+  scenario.replace_extension(".sim.json");
+  std::error_code error;
+  if (!fs::is_regular_file(scenario, error)) return std::nullopt;
+  return scenario.string();
 }
 
 }  // namespace yagi::runtime
