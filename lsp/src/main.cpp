@@ -8,6 +8,7 @@
 #include "protocol/dispatcher.hpp"
 #include "protocol/framing.hpp"
 #include "protocol/message_loop.hpp"
+#include "protocol/stdio.hpp"
 #include "server.hpp"
 
 int main(int argc, char** argv) {
@@ -19,11 +20,11 @@ int main(int argc, char** argv) {
     std::cerr << usage;
     return 2;
   }
-  yagi::lsp::protocol::Dispatcher dispatcher([](const nlohmann::json& message) {
-    const std::string framed = yagi::lsp::protocol::frame(message.dump());
-    std::fwrite(framed.data(), 1, framed.size(), stdout);
-    std::fflush(stdout);
+  // Runs started from the editor must not touch the protocol's stdin and stdout.
+  const yagi::lsp::protocol::StdioChannel channel = yagi::lsp::protocol::isolate_stdio();
+  yagi::lsp::protocol::Dispatcher dispatcher([&channel](const nlohmann::json& message) {
+    yagi::lsp::protocol::write_all(channel.output, yagi::lsp::protocol::frame(message.dump()));
   });
   yagi::lsp::Server server(dispatcher);
-  return yagi::lsp::protocol::run_message_loop(0, dispatcher);
+  return yagi::lsp::protocol::run_message_loop(channel.input, dispatcher);
 }

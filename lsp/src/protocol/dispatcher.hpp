@@ -3,9 +3,15 @@
 // Routes JSON-RPC messages to registered handlers and owns the LSP lifecycle:
 // initialize / initialized / shutdown / exit, position-encoding negotiation and cancellation.
 // Knows nothing of YAGI: the server layer registers its methods and capabilities.
+//
+// Threads: handlers run on the message loop's thread. Sending (notify(), request(), and
+// answering a PendingRequest) is thread-safe, so a worker thread may report progress and
+// answer a deferred request while the loop goes on serving other requests.
 
 #include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 
@@ -15,6 +21,46 @@ namespace yagi::lsp::protocol {
 
 enum class PositionEncoding { kUtf8, kUtf16, kUtf32 };
 
+namespace detail {
+struct Channel;
+}
+
+/// A request whose answer comes later, possibly from another thread (a deferred response).
+/// It answers exactly once; if it is destroyed unanswered it answers InternalError.
+class PendingRequest {
+ public:
+  ~PendingRequest();
+  PendingRequest(const PendingRequest&) = delete;
+  PendingRequest& operator=(const PendingRequest&) = delete;
+
+  const json& id() const { return id_; }
+  /// Sends the result; false (and nothing sent) when already answered. Thread-safe.
+  bool respond(json result);
+  /// Sends an error; false when already answered. Thread-safe.
+  bool fail(ErrorCode code, const std::string& message);
+  bool answered() const;
+  /// `hook` runs on the message loop's thread when a `$/cancelRequest` names this request
+  /// while it is unanswered (at once if one already did). The request must still be
+  /// answered: the hook only asks the work to stop.
+  void on_cancel(std::function<void()> hook);
+  /// A `$/cancelRequest` named this request.
+  bool cancelled() const;
+
+ private:
+  friend class Dispatcher;
+  PendingRequest(std::shared_ptr<detail::Channel> channel, json id)
+      : channel_(std::move(channel)), id_(std::move(id)) {}
+  bool answer(json message);
+  void cancel();
+
+  std::shared_ptr<detail::Channel> channel_;
+  json id_;
+  mutable std::mutex mutex_;
+  bool answered_ = false;
+  bool cancelled_ = false;
+  std::function<void()> cancel_hook_;
+};
+
 /// "utf-8", "utf-16", "utf-32".
 const char* encoding_name(PositionEncoding encoding);
 
@@ -22,27 +68,36 @@ class Dispatcher {
  public:
   using Sender = std::function<void(const json&)>;
   using RequestHandler = std::function<json(const json& params)>;
+  /// Answers through `reply`, now or later from any thread; throwing before answering
+  /// answers the error, like a RequestHandler.
+  using DeferredHandler =
+      std::function<void(const json& params, std::shared_ptr<PendingRequest> reply)>;
+  /// The client's answer to a request of the server: `result`, or `error` when it is not null.
+  using ResponseHandler = std::function<void(const json& result, const json& error)>;
   using NotificationHandler = std::function<void(const json& params)>;
   /// Returns the server capabilities (positionEncoding is added by the dispatcher).
   using InitializeHandler = std::function<json(const json& params, PositionEncoding encoding)>;
 
-  explicit Dispatcher(Sender send) : send_(std::move(send)) {}
+  explicit Dispatcher(Sender send);
 
   void on_initialize(InitializeHandler handler) { initialize_ = std::move(handler); }
   void on_request(const std::string& method, RequestHandler handler);
+  void on_deferred_request(const std::string& method, DeferredHandler handler);
   void on_notification(const std::string& method, NotificationHandler handler);
 
   /// Handles one message. Never throws: failures become error responses or log lines.
   void handle(const json& message);
 
   /// Marks a request id as cancelled; if that request has not run yet it answers
-  /// RequestCancelled when it comes up.
+  /// RequestCancelled when it comes up; if it is a deferred request not answered yet, its
+  /// cancel hook runs.
   void cancel(const json& id);
 
-  /// Sends a notification to the client.
-  void notify(const std::string& method, json params) {
-    send_(make_notification(method, std::move(params)));
-  }
+  /// Sends a notification to the client. Thread-safe.
+  void notify(const std::string& method, json params);
+  /// Sends a request to the client (ids "yagi-lsp/1", "yagi-lsp/2", ...); `on_response` runs
+  /// on the message loop's thread when the answer comes. Thread-safe.
+  void request(const std::string& method, json params, ResponseHandler on_response);
 
   PositionEncoding encoding() const { return encoding_; }
   bool exited() const { return exited_; }
@@ -54,9 +109,13 @@ class Dispatcher {
   void handle_notification(const Message& message);
   json initialize(const json& params);
 
-  Sender send_;
+  void send(const json& message);
+  void handle_response(const json& value, const Message& message);
+
+  std::shared_ptr<detail::Channel> channel_;
   InitializeHandler initialize_;
   std::map<std::string, RequestHandler> requests_;
+  std::map<std::string, DeferredHandler> deferred_;
   std::map<std::string, NotificationHandler> notifications_;
   std::set<std::string> cancelled_;  // ids, dumped as JSON text
   PositionEncoding encoding_ = PositionEncoding::kUtf16;
