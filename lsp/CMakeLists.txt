@@ -3,6 +3,7 @@
 # diagnostics and features mapped onto the core, the formatter and the linter).
 
 find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
 
 file(GLOB YAGI_LSP_PROTOCOL_SOURCES CONFIGURE_DEPENDS src/protocol/*.cpp)
 add_library(yagi_lsp_protocol STATIC ${YAGI_LSP_PROTOCOL_SOURCES})
@@ -13,8 +14,8 @@ file(GLOB YAGI_LSP_SERVER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM YAGI_LSP_SERVER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(yagi_lsp_server STATIC ${YAGI_LSP_SERVER_SOURCES})
 target_include_directories(yagi_lsp_server PUBLIC src)
-target_link_libraries(yagi_lsp_server PUBLIC yagi_lsp_protocol yagi_core yagi_lint yagi_format
-  PRIVATE yagi_warnings)
+target_link_libraries(yagi_lsp_server PUBLIC yagi_lsp_protocol yagi_runtime yagi_core yagi_lint yagi_format
+  Threads::Threads PRIVATE yagi_warnings)
 # The repository's docs/ is the default target of diagnostics' codeDescription links.
 target_compile_definitions(yagi_lsp_server PRIVATE YAGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

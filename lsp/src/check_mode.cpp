@@ -5,12 +5,14 @@
 #include <set>
 #include <sstream>
 
+#include "code_lens.hpp"
 #include "completion.hpp"
 #include "diagnostics.hpp"
 #include "folding.hpp"
 #include "formatting.hpp"
 #include "hover.hpp"
 #include "navigation.hpp"
+#include "program_state.hpp"
 #include "symbols.hpp"
 #include "uri.hpp"
 #include "workspace.hpp"
@@ -41,6 +43,28 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
   json labels = json::array();
   for (const json& item : completions["items"]) labels.push_back(item["label"]);
   report["completionAtEnd"] = labels;
+  report["codeLens"] = code_lenses(analysis, doc.uri(), kEncoding);
+
+  // The initial state (what hovers show before any run), or why there is none.
+  ProgramStates states;
+  const StateLookup state = states.state(doc.uri(), analysis, workspace.generation(), nullptr);
+  json initial;
+  if (state.view) {
+    initial["description"] = state.view->description;
+    json relations = json::object();
+    const auto& schema = state.view->inspector->relations();
+    for (size_t i = 0; i < schema.size(); ++i) {
+      json tuples = json::array();
+      for (const runtime::Tuple& tuple : state.view->snapshot.state.relation(i)) {
+        tuples.push_back(tuple);
+      }
+      relations[schema[i].name] = std::move(tuples);
+    }
+    initial["relations"] = std::move(relations);
+  } else {
+    initial["unavailable"] = state.unavailable;
+  }
+  report["initialState"] = initial;
 
   // Hover, definition, references and highlights at the first occurrence of each symbol.
   json symbols = json::array();
@@ -55,7 +79,7 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
     const uint32_t at = range->bytes.begin;
     symbols.push_back({{"at", to_position(analysis.source().position(at, kEncoding))},
                        {"name", symbol->name},
-                       {"hover", hover(analysis, at, kEncoding)},
+                       {"hover", hover(analysis, at, kEncoding, &state)},
                        {"definition", definition(analysis, at, kEncoding)},
                        {"references", references(analysis, at, true, kEncoding)},
                        {"documentHighlight", document_highlight(analysis, at, kEncoding)}});

@@ -1,5 +1,6 @@
 #include "server.hpp"
 
+#include "code_lens.hpp"
 #include "completion.hpp"
 #include "folding.hpp"
 #include "formatting.hpp"
@@ -46,7 +47,12 @@ Server::Server(protocol::Dispatcher& dispatcher)
 
   dispatcher_.on_request("textDocument/hover", [this](const json& p) {
     const Document& doc = document(p);
-    return hover(workspace_.analysis(doc), offset(doc, p), encoding_);
+    const StateLookup state = commands_.state_for(doc);
+    return hover(workspace_.analysis(doc), offset(doc, p), encoding_, &state);
+  });
+  dispatcher_.on_request("textDocument/codeLens", [this](const json& p) {
+    const Document& doc = document(p);
+    return code_lenses(workspace_.analysis(doc), doc.uri(), encoding_);
   });
   dispatcher_.on_request("textDocument/definition", [this](const json& p) {
     const Document& doc = document(p);
@@ -86,6 +92,7 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
     links_.base = options["docsBaseUrl"].get<std::string>();
     if (!links_.base.empty() && links_.base.back() != '/') links_.base += '/';
   }
+  commands_.initialize(params, encoding_);
   return json{{"textDocumentSync", {{"openClose", true}, {"change", 2}}},
               {"hoverProvider", true},
               {"definitionProvider", true},
@@ -94,7 +101,9 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
               {"documentSymbolProvider", true},
               {"foldingRangeProvider", true},
               {"documentFormattingProvider", true},
-              {"completionProvider", {{"triggerCharacters", {"$"}}}}};
+              {"completionProvider", {{"triggerCharacters", {"$"}}}},
+              {"codeLensProvider", {{"resolveProvider", false}}},
+              {"executeCommandProvider", {{"commands", Commands::names()}}}};
 }
 
 Document& Server::document(const json& params) {

@@ -3,6 +3,7 @@
 // The YAGI side of the language server: registers the document and feature methods on a
 // protocol dispatcher and maps each request onto the core, the formatter and the linter.
 
+#include "commands.hpp"
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
 #include "workspace.hpp"
@@ -31,6 +32,7 @@ class Server {
   Workspace workspace_;
   DocsLinks links_;
   Encoding encoding_ = Encoding::kUtf16;
+  Commands commands_{dispatcher_, workspace_};  // runs, evaluation, the shown state
 };
 
 }  // namespace yagi::lsp

@@ -39,6 +39,12 @@ std::vector<Document*> Workspace::dependents(const std::string& path) {
   return out;
 }
 
+std::map<std::string, std::string> Workspace::open_texts() const {
+  std::map<std::string, std::string> out;
+  for (const auto& [uri, doc] : documents_) out[doc->path()] = doc->text();
+  return out;
+}
+
 const Analysis& Workspace::analysis(const Document& document) {
   Cached& cached = cache_[document.uri()];
   if (cached.analysis && cached.generation == generation_) return *cached.analysis;

@@ -28,6 +28,10 @@ class Workspace {
 
   /// The analysis of an open document, current with every open buffer.
   const Analysis& analysis(const Document& document);
+  /// Counts changes to any open buffer (analyses are current for one generation).
+  uint64_t generation() const { return generation_; }
+  /// The text of every open buffer, by path (a snapshot for work on another thread).
+  std::map<std::string, std::string> open_texts() const;
 
  private:
   struct Cached {

@@ -17,6 +17,15 @@ greeted = next(s for s in report["symbols"] if s["name"] == "greeted")
 assert "Everyone greeted so far." in greeted["hover"]["contents"]["value"]
 assert len(greeted["references"]) == 5, greeted["references"]
 assert "greet" in report["completionAtEnd"]
+# Code lenses: run the program above its first statement, evaluate the top-level test.
+lenses = [(l["command"]["title"], l["range"]["start"]["line"]) for l in report["codeLens"]]
+assert lenses == [("▶ Run program", 16), ("Evaluate", 17)], lenses
+assert report["codeLens"][1]["command"]["arguments"][0]["expression"] == '<"world"> in greeted'
+# The initial state: greet("world") acts, so the initialisation ends before it.
+initial = report["initialState"]
+assert initial["relations"] == {"greeted": []}, initial
+assert "calls an action or procedure" in initial["description"], initial
+assert "Value." in greeted["hover"]["contents"]["value"]
 PY
 if "$lsp" --check "$repo/no/such/file.y" 2>/dev/null; then
   echo "expected a failure for a missing file" >&2
