@@ -10,6 +10,14 @@ comments):
                            `$/cancelRequest` right behind its request reaches the server first
   {"send_raw": "TEXT"}     bytes written as they are (for malformed framing), no header added
   {"expect": PATTERN}      the next server message must match PATTERN
+  {"expect_any_order": [PATTERN, ...]}
+                           the next N server messages must match the N patterns, in any
+                           order (for messages sent from two threads, e.g. a response and a
+                           worker's notification)
+  {"ignore": [PATTERN, ...]}
+                           from here on, server messages matching one of the patterns are
+                           skipped wherever a message is read (asynchronous progress and
+                           trace notifications); `{"ignore": []}` stops skipping
   {"exit": CODE}           stdin is closed; the server must exit with CODE and send nothing
                            more
 
@@ -17,7 +25,8 @@ Matching: an object pattern matches an object that has every key of the pattern 
 matching value (other keys are ignored); a list pattern matches a list of the same length
 element by element; the string "<any>" matches any value and "<absent>" as a key's value
 requires the key to be missing; {"<contains>": [P, ...]} matches a list holding, for each P, an
-element that matches it (in any order, other elements ignored); everything else must be equal. Ids are written literally
+element that matches it (in any order, other elements ignored); {"<regex>": "RE"} matches a
+string in which the regular expression RE is found (re.search); everything else must be equal. Ids are written literally
 in the transcript, so responses are matched to requests by their `id` values.
 
 Before parsing, `${FIXTURES}` in a line is replaced by the absolute path of the directory
@@ -26,6 +35,7 @@ holding the transcript (so `file://${FIXTURES}/x.y` names a fixture file on disk
 
 import json
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -57,6 +67,10 @@ def reader(stream, out):
 def matches(pattern, actual, path="$"):
     """None when `actual` matches `pattern`, else a description of the first mismatch."""
     if pattern == "<any>":
+        return None
+    if isinstance(pattern, dict) and list(pattern) == ["<regex>"]:
+        if not isinstance(actual, str) or not re.search(pattern["<regex>"], actual):
+            return f"{path}: expected a string matching {json.dumps(pattern['<regex>'])}, got {json.dumps(actual)}"
         return None
     if isinstance(pattern, dict) and list(pattern) == ["<contains>"]:
         if not isinstance(actual, list):
@@ -108,6 +122,13 @@ def run(binary, transcript):
     stderr_lines = []
     threading.Thread(target=lambda: stderr_lines.extend(proc.stderr), daemon=True).start()
     pending = b""
+    ignored = []
+
+    def next_message(timeout):
+        while True:
+            message = messages.get(timeout=timeout)
+            if message is None or not any(matches(p, message) is None for p in ignored):
+                return message
 
     def flush():
         nonlocal pending
@@ -127,10 +148,26 @@ def run(binary, transcript):
             pending += frame(step["send"])
         elif "send_raw" in step:
             pending += step["send_raw"].encode("utf-8")
+        elif "ignore" in step:
+            ignored = step["ignore"]
+        elif "expect_any_order" in step:
+            flush()
+            wanted = list(step["expect_any_order"])
+            while wanted:
+                try:
+                    message = next_message(10)
+                except queue.Empty:
+                    return fail(number, "timed out waiting for a server message")
+                if message is None:
+                    return fail(number, "the server closed its output")
+                hit = next((p for p in wanted if matches(p, message) is None), None)
+                if hit is None:
+                    return fail(number, f"no pattern left matches\n  message: {json.dumps(message, ensure_ascii=False)}")
+                wanted.remove(hit)
         elif "expect" in step:
             flush()
             try:
-                message = messages.get(timeout=10)
+                message = next_message(10)
             except queue.Empty:
                 return fail(number, "timed out waiting for a server message")
             if message is None:
@@ -146,7 +183,7 @@ def run(binary, transcript):
             except subprocess.TimeoutExpired:
                 return fail(number, "the server did not exit")
             try:
-                extra = messages.get(timeout=1)
+                extra = next_message(1)
             except queue.Empty:
                 extra = None
             if extra is not None:
