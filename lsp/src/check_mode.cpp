@@ -13,6 +13,7 @@
 #include "hover.hpp"
 #include "navigation.hpp"
 #include "program_state.hpp"
+#include "semantic_tokens.hpp"
 #include "symbols.hpp"
 #include "uri.hpp"
 #include "workspace.hpp"
@@ -43,6 +44,7 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
   json labels = json::array();
   for (const json& item : completions["items"]) labels.push_back(item["label"]);
   report["completionAtEnd"] = labels;
+  report["semanticTokens"] = encode_tokens(semantic_tokens(analysis, kEncoding));
   report["codeLens"] = code_lenses(analysis, doc.uri(), kEncoding);
 
   // The initial state (what hovers show before any run), or why there is none.

@@ -54,32 +54,10 @@ json Commands::names() {
 
 void Commands::initialize(const json& params, Encoding encoding) {
   encoding_ = encoding;
-  const json options = params.value("initializationOptions", json::object());
-  if (options.is_object()) configure(options);
   const json capabilities = params.value("capabilities", json::object());
   if (capabilities.is_object() && capabilities.contains("window") &&
       capabilities["window"].is_object()) {
-    settings_.client_progress = capabilities["window"].value("workDoneProgress", false) == true;
-  }
-}
-
-void Commands::configure(const json& settings) {
-  if (!settings.is_object()) return;
-  if (settings.contains("workspaceTrusted") && settings["workspaceTrusted"].is_boolean()) {
-    settings_.trusted = settings["workspaceTrusted"].get<bool>();
-  }
-  if (!settings.contains("run") || !settings["run"].is_object()) return;
-  const json& run = settings["run"];
-  if (run.contains("backend")) {
-    settings_.backend = run["backend"].is_string() ? run["backend"].get<std::string>() : "";
-  }
-  if (run.contains("seed")) {
-    settings_.seed = run["seed"].is_number_unsigned()
-                         ? std::optional<uint64_t>(run["seed"].get<uint64_t>())
-                         : std::nullopt;
-  }
-  if (run.contains("choice") && run["choice"].is_string()) {
-    settings_.choose_first = run["choice"] == "first";
+    client_progress_ = capabilities["window"].value("workDoneProgress", false) == true;
   }
 }
 
@@ -122,7 +100,7 @@ void Commands::execute(const json& params, const std::shared_ptr<protocol::Pendi
 
 void Commands::run(const json& arguments, const json& params,
                    const std::shared_ptr<protocol::PendingRequest>& reply) {
-  if (!settings_.trusted) {
+  if (!settings_.workspace_trusted) {
     throw RequestError(ErrorCode::kRequestFailed,
                        "the workspace is not trusted: running programs is disabled "
                        "(initializationOptions.workspaceTrusted is false)");
@@ -157,8 +135,8 @@ void Commands::run(const json& arguments, const json& params,
                              std::to_string(job.arguments.size()) + " given");
     }
   }
-  std::string backend =
-      arguments.contains("backend") ? arguments["backend"].get<std::string>() : settings_.backend;
+  std::string backend = arguments.contains("backend") ? arguments["backend"].get<std::string>()
+                                                      : settings_.run.backend;
   if (backend.empty()) {
     const std::optional<std::string> scenario = runtime::scenario_beside(doc.path());
     backend = scenario ? "sim:" + *scenario : "console";
@@ -167,9 +145,10 @@ void Commands::run(const json& arguments, const json& params,
   if (arguments.contains("seed")) {
     job.seed = arguments["seed"].get<uint64_t>();
   } else {
-    job.seed = settings_.seed ? *settings_.seed : std::random_device{}();
+    job.seed =
+        settings_.run.seed ? static_cast<uint64_t>(*settings_.run.seed) : std::random_device{}();
   }
-  job.choose_first = settings_.choose_first;
+  job.choose_first = settings_.run.choice == "first";
   if (arguments.contains("choice")) {
     const std::string choice = arguments["choice"].get<std::string>();
     if (choice != "random" && choice != "first") {
@@ -179,7 +158,7 @@ void Commands::run(const json& arguments, const json& params,
   }
   if (arguments.contains("maxSteps")) job.max_steps = arguments["maxSteps"].get<uint64_t>();
   if (params.contains("workDoneToken")) job.progress_token = params["workDoneToken"];
-  job.create_progress = job.progress_token.is_null() && settings_.client_progress;
+  job.create_progress = job.progress_token.is_null() && client_progress_;
   runs_.start(std::move(job), reply);
 }
 

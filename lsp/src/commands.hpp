@@ -1,7 +1,7 @@
 #pragma once
 
 // workspace/executeCommand: yagi.run, yagi.stop, yagi.evaluate and yagi.state (the shapes are
-// in docs/lsp.md), the run settings (initializationOptions.run, workspaceTrusted) and the
+// in docs/lsp.md), with the run settings (`run`, `workspaceTrusted` of settings.hpp), and the
 // state features show (the last run's final state, else the initial state).
 
 #include <memory>
@@ -11,17 +11,10 @@
 #include "program_state.hpp"
 #include "protocol/dispatcher.hpp"
 #include "run_manager.hpp"
+#include "settings.hpp"
 #include "workspace.hpp"
 
 namespace yagi::lsp {
-
-struct RunSettings {
-  std::string backend;           // "" = the scenario beside the file, else console
-  std::optional<uint64_t> seed;  // absent: a random seed per run
-  bool choose_first = false;
-  bool trusted = true;
-  bool client_progress = false;  // capabilities.window.workDoneProgress
-};
 
 class Commands {
  public:
@@ -31,10 +24,10 @@ class Commands {
   /// The command names, for executeCommandProvider.commands.
   static json names();
 
-  /// Reads initializationOptions.run and .workspaceTrusted and the client's capabilities.
+  /// Reads the client's capabilities (window.workDoneProgress).
   void initialize(const json& params, Encoding encoding);
-  /// Applies settings in the initializationOptions shape (workspace/didChangeConfiguration).
-  void configure(const json& settings);
+  /// The server's settings changed: `run` and `workspaceTrusted` are read from them.
+  void configure(const Settings& settings) { settings_ = settings; }
 
   /// The state hover shows for `document`.
   StateLookup state_for(const Document& document);
@@ -49,7 +42,8 @@ class Commands {
 
   protocol::Dispatcher& dispatcher_;
   Workspace& workspace_;
-  RunSettings settings_;
+  Settings settings_;
+  bool client_progress_ = false;  // capabilities.window.workDoneProgress
   Encoding encoding_ = Encoding::kUtf16;
   ProgramStates states_;
   RunManager runs_;  // last member: its worker is joined first on destruction

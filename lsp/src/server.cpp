@@ -1,12 +1,20 @@
 #include "server.hpp"
 
+#include <algorithm>
+#include <filesystem>
+
+#include "code_actions.hpp"
 #include "code_lens.hpp"
 #include "completion.hpp"
 #include "folding.hpp"
 #include "formatting.hpp"
 #include "hover.hpp"
+#include "inlay_hints.hpp"
 #include "navigation.hpp"
+#include "selection_range.hpp"
+#include "signature_help.hpp"
 #include "symbols.hpp"
+#include "uri.hpp"
 
 namespace yagi::lsp {
 namespace {
@@ -83,6 +91,58 @@ Server::Server(protocol::Dispatcher& dispatcher)
   dispatcher_.on_request("textDocument/formatting", [this](const json& p) {
     return format_document(document(p), p.value("options", json::object()), encoding_);
   });
+  dispatcher_.on_request("textDocument/semanticTokens/full", [this](const json& p) {
+    const Document& doc = document(p);
+    return semantic_tokens_.full(doc.uri(), workspace_.analysis(doc), encoding_);
+  });
+  dispatcher_.on_request("textDocument/semanticTokens/full/delta", [this](const json& p) {
+    const Document& doc = document(p);
+    return semantic_tokens_.delta(doc.uri(), p.value("previousResultId", std::string()),
+                                  workspace_.analysis(doc), encoding_);
+  });
+  dispatcher_.on_request("textDocument/semanticTokens/range", [this](const json& p) {
+    const Document& doc = document(p);
+    if (!p.contains("range")) {
+      throw RequestError(ErrorCode::kInvalidParams, "params.range is missing");
+    }
+    const ByteRange bytes{
+        doc.lines().offset(doc.text(), from_position(p["range"].at("start")), encoding_),
+        doc.lines().offset(doc.text(), from_position(p["range"].at("end")), encoding_)};
+    return SemanticTokensCache::range(workspace_.analysis(doc), bytes, encoding_);
+  });
+  dispatcher_.on_request("textDocument/selectionRange", [this](const json& p) {
+    const Document& doc = document(p);
+    if (!p.contains("positions") || !p["positions"].is_array()) {
+      throw RequestError(ErrorCode::kInvalidParams, "params.positions is missing");
+    }
+    return selection_ranges(doc, p["positions"], encoding_);
+  });
+  dispatcher_.on_request("textDocument/signatureHelp", [this](const json& p) {
+    const Document& doc = document(p);
+    return signature_help(workspace_.analysis(doc), doc, offset(doc, p));
+  });
+  dispatcher_.on_request("textDocument/rangeFormatting", [this](const json& p) {
+    const Document& doc = document(p);
+    return format_document_range(doc, byte_range(doc, p), p.value("options", json::object()),
+                                 encoding_);
+  });
+  dispatcher_.on_request("textDocument/codeAction", [this](const json& p) {
+    const Document& doc = document(p);
+    const ByteRange range = byte_range(doc, p);
+    CodeActionKinds kinds;
+    if (p.contains("context") && p["context"].contains("only")) {
+      kinds.only = p["context"]["only"].get<std::vector<std::string>>();
+    }
+    return code_actions(workspace_.analysis(doc), doc, range, kinds, links_, encoding_);
+  });
+  dispatcher_.on_request("textDocument/inlayHint", [this](const json& p) {
+    const Document& doc = document(p);
+    const ByteRange range = byte_range(doc, p);
+    if (!settings_.inlay_hints) return json::array();
+    return inlay_hints(workspace_.analysis(doc), range, encoding_);
+  });
+  dispatcher_.on_notification("workspace/didChangeConfiguration",
+                              [this](const json& p) { did_change_configuration(p); });
 }
 
 json Server::capabilities(const json& params, protocol::PositionEncoding encoding) {
@@ -92,6 +152,15 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
     links_.base = options["docsBaseUrl"].get<std::string>();
     if (!links_.base.empty() && links_.base.back() != '/') links_.base += '/';
   }
+  if (options.is_object() && options.contains("diagnosticsDelay") &&
+      options["diagnosticsDelay"].is_number_integer()) {
+    diagnostics_delay_ = std::chrono::milliseconds(
+        std::clamp<int64_t>(options["diagnosticsDelay"].get<int64_t>(), 0, 10000));
+  }
+  if (params.contains("rootUri") && params["rootUri"].is_string()) {
+    root_path_ = path_of_uri(params["rootUri"].get<std::string>());
+  }
+  apply_settings(parse_settings(options, Settings{}));
   commands_.initialize(params, encoding_);
   return json{{"textDocumentSync", {{"openClose", true}, {"change", 2}}},
               {"hoverProvider", true},
@@ -102,6 +171,13 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
               {"foldingRangeProvider", true},
               {"documentFormattingProvider", true},
               {"completionProvider", {{"triggerCharacters", {"$"}}}},
+              {"semanticTokensProvider", semantic_tokens_options()},
+              {"selectionRangeProvider", true},
+              {"signatureHelpProvider", signature_help_options()},
+              {"documentRangeFormattingProvider", true},
+              {"codeActionProvider",
+               {{"codeActionKinds", {std::string(kQuickFixKind), std::string(kFixAllKind)}}}},
+              {"inlayHintProvider", true},
               {"codeLensProvider", {{"resolveProvider", false}}},
               {"executeCommandProvider", {{"commands", Commands::names()}}}};
 }
@@ -120,6 +196,52 @@ uint32_t Server::offset(const Document& document, const json& params) const {
   return document.lines().offset(document.text(), from_position(params["position"]), encoding_);
 }
 
+ByteRange Server::byte_range(const Document& document, const json& params) const {
+  if (!params.contains("range") || !params["range"].is_object()) {
+    throw RequestError(ErrorCode::kInvalidParams, "params.range is missing");
+  }
+  const json& range = params["range"];
+  const LineIndex& lines = document.lines();
+  uint32_t begin = lines.offset(document.text(), from_position(range.at("start")), encoding_);
+  uint32_t end = lines.offset(document.text(), from_position(range.at("end")), encoding_);
+  if (end < begin) std::swap(begin, end);
+  return ByteRange{begin, end};
+}
+
+void Server::apply_settings(const SettingsUpdate& update) {
+  for (const std::string& problem : update.problems) {
+    dispatcher_.notify("window/showMessage",
+                       {{"type", 2}, {"message", "yagi-lsp: setting ignored: " + problem}});
+  }
+  settings_ = update.settings;
+  commands_.configure(settings_);
+  std::optional<std::string> config = settings_.lint_config_path;
+  if (config && !root_path_.empty() && std::filesystem::path(*config).is_relative()) {
+    config = (std::filesystem::path(root_path_) / *config).lexically_normal().string();
+  }
+  workspace_.set_lint_config(config);
+  config_errors_.clear();  // show a configuration error again after a settings change
+}
+
+void Server::did_change_configuration(const json& params) {
+  const json section = configuration_section(params);
+  if (section.is_null()) return;
+  apply_settings(parse_settings(section, settings_));
+  for (Document* doc : workspace_.documents()) publish(*doc);
+}
+
+void Server::report_config_error(const Analysis& analysis) {
+  if (analysis.config_error.empty() || !config_errors_.insert(analysis.config_error).second) {
+    return;
+  }
+  dispatcher_.notify("window/showMessage",
+                     {{"type", 2},
+                      {"message",
+                       "yagi-lsp: the lint configuration cannot be used, so the "
+                       "default rules apply: " +
+                           analysis.config_error}});
+}
+
 void Server::did_open(const json& params) {
   const json& td = text_document(params);
   Document& doc = workspace_.open(td.at("uri").get<std::string>(), td.value("version", 0),
@@ -130,22 +252,61 @@ void Server::did_open(const json& params) {
 
 void Server::did_change(const json& params) {
   Document& doc = document(params);
+  std::vector<LspDiagnostic>& stale = published_[doc.uri()];
   for (const json& change : params.at("contentChanges")) {
     std::optional<TextRange> range;
     if (change.contains("range")) {
       range = TextRange{from_position(change["range"].at("start")),
                         from_position(change["range"].at("end"))};
     }
-    doc.apply_change(range, change.at("text").get<std::string>(), encoding_);
+    const std::optional<ByteEdit> edit =
+        doc.apply_change(range, change.at("text").get<std::string>(), encoding_);
+    std::vector<LspDiagnostic> kept;
+    for (LspDiagnostic& d : stale) {
+      if (!edit) break;  // the whole text was replaced: nothing old still applies
+      if (const std::optional<ByteRange> moved = shift_through(d.bytes, *edit)) {
+        d.bytes = *moved;
+        kept.push_back(std::move(d));
+      }
+    }
+    stale = std::move(kept);
   }
   doc.set_version(text_document(params).value("version", doc.version()));
   workspace_.changed();
-  publish(doc);
-  publish_dependents(doc.path());
+  if (diagnostics_delay_.count() > 0) publish_syntax_now(doc);
+  schedule_publish(doc);
+  for (Document* other : workspace_.dependents(doc.path())) schedule_publish(*other);
 }
 
 void Server::publish_dependents(const std::string& path) {
   for (Document* other : workspace_.dependents(path)) publish(*other);
+}
+
+void Server::schedule_publish(const Document& document) {
+  if (diagnostics_delay_.count() == 0) {
+    publish(document);
+    return;
+  }
+  const std::string uri = document.uri();
+  dispatcher_.timers().schedule("diagnostics " + uri, diagnostics_delay_, [this, uri] {
+    // A closed document has no timer left (did_close cancels it); look it up regardless.
+    if (const Document* doc = workspace_.find(uri)) publish(*doc);
+  });
+}
+
+void Server::publish_syntax_now(const Document& document) {
+  std::vector<LspDiagnostic> shown = syntax_diagnostics(document, links_, encoding_);
+  for (const LspDiagnostic& stale : published_[document.uri()]) {
+    LspDiagnostic& d = shown.emplace_back(stale);
+    d.item["range"] = to_range(document.lines(), document.text(), d.bytes, encoding_);
+  }
+  std::stable_sort(shown.begin(), shown.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
+    return a.bytes.begin < b.bytes.begin;
+  });
+  dispatcher_.notify("textDocument/publishDiagnostics",
+                     {{"uri", document.uri()},
+                      {"version", document.version()},
+                      {"diagnostics", to_json(std::move(shown))}});
 }
 
 void Server::did_close(const json& params) {
@@ -153,17 +314,27 @@ void Server::did_close(const json& params) {
   const Document* doc = workspace_.find(uri);
   const std::string path = doc != nullptr ? doc->path() : std::string();
   workspace_.close(uri);
+  dispatcher_.timers().cancel("diagnostics " + uri);
+  published_.erase(uri);
+  semantic_tokens_.forget(uri);
   dispatcher_.notify("textDocument/publishDiagnostics",
                      {{"uri", uri}, {"diagnostics", json::array()}});
   if (!path.empty()) publish_dependents(path);  // they read the file from disk now
 }
 
 void Server::publish(const Document& document) {
+  dispatcher_.timers().cancel("diagnostics " + document.uri());
   const Analysis& analysis = workspace_.analysis(document);
-  dispatcher_.notify("textDocument/publishDiagnostics",
-                     {{"uri", document.uri()},
-                      {"version", document.version()},
-                      {"diagnostics", to_lsp_diagnostics(analysis, links_, encoding_)}});
+  report_config_error(analysis);
+  std::vector<LspDiagnostic> all = lsp_diagnostics(analysis, links_, encoding_);
+  std::vector<LspDiagnostic>& semantic = published_[document.uri()];
+  semantic.clear();
+  for (const LspDiagnostic& d : all) {
+    if (!d.syntax) semantic.push_back(d);
+  }
+  dispatcher_.notify("textDocument/publishDiagnostics", {{"uri", document.uri()},
+                                                         {"version", document.version()},
+                                                         {"diagnostics", to_json(std::move(all))}});
 }
 
 }  // namespace yagi::lsp

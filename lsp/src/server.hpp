@@ -3,9 +3,17 @@
 // The YAGI side of the language server: registers the document and feature methods on a
 // protocol dispatcher and maps each request onto the core, the formatter and the linter.
 
+#include <chrono>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
 #include "commands.hpp"
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
+#include "semantic_tokens.hpp"
+#include "settings.hpp"
 #include "workspace.hpp"
 
 namespace yagi::lsp {
@@ -19,7 +27,14 @@ class Server {
   void did_open(const json& params);
   void did_change(const json& params);
   void did_close(const json& params);
+  /// Publishes every diagnostic of `document` (analysing it if needed).
   void publish(const Document& document);
+  /// Publishes the syntax diagnostics of `document`'s current tree with the last published
+  /// semantic and lint findings moved through the edits since; the full set follows after
+  /// the debounce delay.
+  void publish_syntax_now(const Document& document);
+  /// Publishes `document` in full after the debounce delay (at once when the delay is 0).
+  void schedule_publish(const Document& document);
   /// Republishes the open documents that include the file at `path` (it changed).
   void publish_dependents(const std::string& path);
 
@@ -27,11 +42,30 @@ class Server {
   Document& document(const json& params);
   /// The byte offset of params.position in `document`.
   uint32_t offset(const Document& document, const json& params) const;
+  /// The bytes of params.range in `document`.
+  ByteRange byte_range(const Document& document, const json& params) const;
+
+  /// Applies settings (initializationOptions, didChangeConfiguration) and warns about keys
+  /// that were ignored.
+  void apply_settings(const SettingsUpdate& update);
+  void did_change_configuration(const json& params);
+  /// A window/showMessage warning, once per distinct lint configuration error.
+  void report_config_error(const Analysis& analysis);
 
   protocol::Dispatcher& dispatcher_;
   Workspace workspace_;
   DocsLinks links_;
   Encoding encoding_ = Encoding::kUtf16;
+  /// Debounce of semantic and lint diagnostics after an edit (initializationOptions
+  /// `diagnosticsDelay`, in ms).
+  std::chrono::milliseconds diagnostics_delay_{150};
+  /// The semantic and lint findings last published for each open document (by URI), kept
+  /// in step with its edits.
+  std::map<std::string, std::vector<LspDiagnostic>> published_;
+  SemanticTokensCache semantic_tokens_;
+  Settings settings_;
+  std::string root_path_;                // the workspace root, for a relative lint.configPath
+  std::set<std::string> config_errors_;  // the ones already shown
   Commands commands_{dispatcher_, workspace_};  // runs, evaluation, the shown state
 };
 

@@ -17,6 +17,9 @@ greeted = next(s for s in report["symbols"] if s["name"] == "greeted")
 assert "Everyone greeted so far." in greeted["hover"]["contents"]["value"]
 assert len(greeted["references"]) == 5, greeted["references"]
 assert "greet" in report["completionAtEnd"]
+tokens = report["semanticTokens"]
+assert len(tokens) % 5 == 0 and len(tokens) >= 5 * 5, tokens
+assert tokens[3::5].count(0) >= 3, tokens  # `greeted` (fluent) is declared and read
 # Code lenses: run the program above its first statement, evaluate the top-level test.
 lenses = [(l["command"]["title"], l["range"]["start"]["line"]) for l in report["codeLens"]]
 assert lenses == [("▶ Run program", 16), ("Evaluate", 17)], lenses

@@ -18,6 +18,8 @@ comments):
                            from here on, server messages matching one of the patterns are
                            skipped wherever a message is read (asynchronous progress and
                            trace notifications); `{"ignore": []}` stops skipping
+  {"sleep": MS}            what is pending goes out, then the driver waits MS milliseconds
+                           (messages arriving meanwhile are matched by the next expects)
   {"exit": CODE}           stdin is closed; the server must exit with CODE and send nothing
                            more
 
@@ -39,6 +41,7 @@ import re
 import subprocess
 import sys
 import threading
+import time
 import queue
 
 
@@ -175,6 +178,9 @@ def run(binary, transcript):
             problem = matches(step["expect"], message)
             if problem:
                 return fail(number, f"{problem}\n  message: {json.dumps(message, ensure_ascii=False)}")
+        elif "sleep" in step:
+            flush()
+            time.sleep(step["sleep"] / 1000)
         elif "exit" in step:
             flush()
             proc.stdin.close()

@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 #include <sqlite3.h>
 
+#include <cstdlib>
 #include <stdexcept>
 
 #include "yagi/runtime/system_interface.hpp"
@@ -66,16 +67,32 @@ TEST_CASE("plugin: loading errors are clear") {
                        std::runtime_error);
 }
 
+TEST_CASE("backend factory: ros:MAPPING loads the bundled plug-in, or says where it looked") {
+  // This test binary has no ROS plug-in beside it.
+  unsetenv("YAGI_ROS_PLUGIN");
+  CHECK_THROWS_WITH_AS(make_system_interface("ros:robot.ros.json"),
+                       doctest::Contains("ros: cannot find libyagi_ros_plugin.so (looked in "),
+                       std::runtime_error);
+  // YAGI_ROS_PLUGIN names the library; the mapping is its CONFIG, and a start-up error is
+  // reported as the plug-in's own ("ros: WHY"), without the library's path.
+  setenv("YAGI_ROS_PLUGIN", kPlugin.c_str(), 1);
+  CHECK_THROWS_WITH_AS(make_system_interface("ros:robot.ros.json"),
+                       "ros: example plugin: expected key=value: robot.ros.json",
+                       std::runtime_error);
+  CHECK(make_system_interface("ros:$v=1") != nullptr);
+  unsetenv("YAGI_ROS_PLUGIN");
+}
+
 TEST_CASE("backend factory: unknown and malformed specifications") {
-  CHECK_THROWS_WITH_AS(
-      make_system_interface("ros2:/robot"),
-      "unknown backend 'ros2'; expected console, sim:FILE, process:COMMAND or plugin:PATH",
-      std::runtime_error);
+  CHECK_THROWS_WITH_AS(make_system_interface("ros2:/robot"),
+                       "unknown backend 'ros2'; expected console, sim:FILE, process:COMMAND, "
+                       "plugin:PATH or ros:MAPPING",
+                       std::runtime_error);
   CHECK_THROWS_WITH_AS(
       make_system_interface(""),
-      "unknown backend ''; expected console, sim:FILE, process:COMMAND or plugin:PATH",
+      "unknown backend ''; expected console, sim:FILE, process:COMMAND, plugin:PATH or ros:MAPPING",
       std::runtime_error);
-  for (const char* spec : {"sim", "sim:", "plugin", "plugin:", "console:x"}) {
+  for (const char* spec : {"sim", "sim:", "plugin", "plugin:", "console:x", "ros", "ros:"}) {
     CAPTURE(spec);
     CHECK_THROWS_WITH_AS(make_system_interface(spec), doctest::Contains("malformed backend"),
                          std::runtime_error);

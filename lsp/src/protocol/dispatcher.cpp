@@ -232,6 +232,7 @@ void Dispatcher::handle_request(const Message& message) {
     }
     if (message.method == "shutdown") {
       shutdown_ = true;
+      timers_ = Timers();
       send(make_response(message.id, nullptr));
       return;
     }

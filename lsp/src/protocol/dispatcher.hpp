@@ -16,6 +16,7 @@
 #include <string>
 
 #include "protocol/jsonrpc.hpp"
+#include "protocol/timers.hpp"
 
 namespace yagi::lsp::protocol {
 
@@ -99,6 +100,10 @@ class Dispatcher {
   /// on the message loop's thread when the answer comes. Thread-safe.
   void request(const std::string& method, json params, ResponseHandler on_response);
 
+  /// Deferred work on the message thread (the loop runs it between messages). Nothing runs
+  /// after `shutdown`.
+  Timers& timers() { return timers_; }
+
   PositionEncoding encoding() const { return encoding_; }
   bool exited() const { return exited_; }
   /// 0 when `exit` came after `shutdown`, else 1.
@@ -118,6 +123,7 @@ class Dispatcher {
   std::map<std::string, DeferredHandler> deferred_;
   std::map<std::string, NotificationHandler> notifications_;
   std::set<std::string> cancelled_;  // ids, dumped as JSON text
+  Timers timers_;
   PositionEncoding encoding_ = PositionEncoding::kUtf16;
   bool initialized_ = false;
   bool shutdown_ = false;
