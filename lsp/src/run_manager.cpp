@@ -170,7 +170,7 @@ std::shared_ptr<const LastRun> RunManager::last_run(const std::string& uri) cons
 void RunManager::work(RunJob job, std::shared_ptr<protocol::PendingRequest> reply,
                       std::shared_ptr<Active> active, json token) {
   const int run_id = active->run_id;
-  json result{{"runId", run_id}, {"backend", job.backend}};
+  json result{{"runId", run_id}, {"backend", job.backend}, {"seed", job.seed}};
   json finished{{"runId", run_id}};
   auto finish = [&](bool ok, bool cancelled, uint64_t steps, json failure) {
     for (json* out : {&result, &finished}) {
@@ -256,7 +256,7 @@ void RunManager::work(RunJob job, std::shared_ptr<protocol::PendingRequest> repl
       progress.update(actions, search_states());
     };
 
-    json started{{"runId", run_id}, {"uri", job.uri}, {"backend", job.backend}};
+    json started{{"runId", run_id}, {"uri", job.uri}, {"backend", job.backend}, {"seed", job.seed}};
     if (job.procedure) started["procedure"] = *job.procedure;
     dispatcher_.notify("yagi/runStarted", started);
     progress.update(0, 0, true);
