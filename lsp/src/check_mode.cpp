@@ -13,6 +13,7 @@
 #include "hover.hpp"
 #include "navigation.hpp"
 #include "program_state.hpp"
+#include "rename.hpp"
 #include "semantic_tokens.hpp"
 #include "symbols.hpp"
 #include "uri.hpp"
@@ -68,7 +69,8 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
   }
   report["initialState"] = initial;
 
-  // Hover, definition, references and highlights at the first occurrence of each symbol.
+  // Hover, definition, references, highlights and prepareRename at the first occurrence of each
+  // symbol.
   json symbols = json::array();
   std::set<sema::SymbolId> seen;
   for (ast::NodeId id = 1; id <= analysis.program.node_count; ++id) {
@@ -84,7 +86,8 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
                        {"hover", hover(analysis, at, kEncoding, &state)},
                        {"definition", definition(analysis, at, kEncoding)},
                        {"references", references(analysis, at, true, kEncoding)},
-                       {"documentHighlight", document_highlight(analysis, at, kEncoding)}});
+                       {"documentHighlight", document_highlight(analysis, at, kEncoding)},
+                       {"prepareRename", prepare_rename(analysis, at, kEncoding)}});
   }
   report["symbols"] = symbols;
   out << report.dump(2) << "\n";

@@ -16,6 +16,7 @@ assert [s["name"] for s in report["documentSymbol"]] == ["greeted", "greet"]
 greeted = next(s for s in report["symbols"] if s["name"] == "greeted")
 assert "Everyone greeted so far." in greeted["hover"]["contents"]["value"]
 assert len(greeted["references"]) == 5, greeted["references"]
+assert greeted["prepareRename"]["placeholder"] == "greeted", greeted["prepareRename"]
 assert "greet" in report["completionAtEnd"]
 tokens = report["semanticTokens"]
 assert len(tokens) % 5 == 0 and len(tokens) >= 5 * 5, tokens

@@ -112,6 +112,9 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
   const run = { command: resolved.command, args: server.args, transport: TransportKind.stdio };
   const serverOptions: ServerOptions = { run, debug: run };
   const settings = currentSettings();
+  // The server's workspace index follows created, changed and deleted YAGI files.
+  const yagiFiles = vscode.workspace.createFileSystemWatcher('**/*.{y,yagi}');
+  context.subscriptions.push(yagiFiles);
   const clientOptions: LanguageClientOptions = {
     documentSelector: [
       { scheme: 'file', language: YAGI },
@@ -120,6 +123,7 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
     initializationOptions: initializationOptions(settings, vscode.workspace.isTrusted),
     outputChannel,
     revealOutputChannelOn: RevealOutputChannelOn.Never,
+    synchronize: { fileEvents: yagiFiles },
     middleware: {
       // The server's lenses name its own commands (yagi.run / yagi.evaluate); a click goes
       // through the extension's commands instead, the same path as the command palette.

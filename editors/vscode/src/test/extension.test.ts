@@ -35,6 +35,8 @@ interface World {
   commands: Map<string, (...a: unknown[]) => unknown>;
   docs: FakeDoc[];
   languageChanges: Array<[string, string]>;
+  /** Globs of the file system watchers created. */
+  watchers: string[];
   errors: string[];
   clients: ClientRec[];
   onOpen: Emitter;
@@ -77,6 +79,7 @@ function makeWorld(docs: FakeDoc[], trusted = true): World {
     commands: new Map(),
     docs,
     languageChanges: [],
+    watchers: [],
     errors: [],
     clients: [],
     onOpen: new Emitter(),
@@ -194,6 +197,10 @@ function makeWorld(docs: FakeDoc[], trusted = true): World {
       }),
       onDidOpenTextDocument: w.onOpen.event,
       onDidChangeConfiguration: w.onConfig.event,
+      createFileSystemWatcher: (glob: string) => {
+        w.watchers.push(glob);
+        return { dispose() {} };
+      },
       onDidGrantWorkspaceTrust: w.onTrust.event,
     },
   };
@@ -405,12 +412,15 @@ const symbols = [
   { name: 'serve', detail: 'proc', kind: 12, children: [{ name: '$n', detail: 'parameter', kind: 13 }] },
 ];
 
-test('initialization options carry workspaceTrusted; no raw synchronize', async () => {
-  const { c } = await started(false);
+test('initialization options carry workspaceTrusted; no raw settings sync; YAGI files watched', async () => {
+  const { w, c } = await started(false);
   const init = c.clientOptions.initializationOptions as Record<string, unknown>;
   assert.equal(init.workspaceTrusted, false);
   assert.deepEqual(init.lint, { configPath: null });
-  assert.equal(c.clientOptions.synchronize, undefined);
+  const sync = c.clientOptions.synchronize as Record<string, unknown>;
+  assert.equal(sync.configurationSection, undefined);
+  assert.ok(sync.fileEvents);
+  assert.deepEqual(w.watchers, ['**/*.{y,yagi}']);
 });
 
 test('a yagi.* setting change sends didChangeConfiguration in the contract shape; a server path change restarts', async () => {
