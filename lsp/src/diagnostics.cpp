@@ -104,7 +104,7 @@ std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const Do
                                               Encoding encoding) {
   const SourceFile source{0, document.path(), document.text(), document.lines()};
   DiagnosticList found;
-  syntax::syntax_diagnostics(document.tree(), source, found);
+  syntax::syntax_diagnostics(document.tree(), source, found, &document.syntax_cache());
   std::vector<LspDiagnostic> out;
   for (const Diagnostic& d : found.all()) {
     out.push_back(

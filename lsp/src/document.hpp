@@ -7,6 +7,7 @@
 #include <string>
 
 #include "yagi/source/line_index.hpp"
+#include "yagi/syntax/syntax_diagnostics.hpp"
 #include "yagi/syntax/syntax_tree.hpp"
 
 namespace yagi::lsp {
@@ -39,6 +40,8 @@ class Document {
   const std::string& text() const { return tree_.text(); }
   const LineIndex& lines() const { return lines_; }
   const syntax::SyntaxTree& tree() const { return tree_; }
+  /// Carries the syntax diagnostics of unchanged items from one version to the next.
+  syntax::SyntaxDiagnosticsCache& syntax_cache() const { return syntax_cache_; }
 
  private:
   std::string uri_;
@@ -46,6 +49,7 @@ class Document {
   int version_;
   syntax::SyntaxTree tree_;
   LineIndex lines_;
+  mutable syntax::SyntaxDiagnosticsCache syntax_cache_;
 };
 
 }  // namespace yagi::lsp

@@ -4,11 +4,13 @@
 #include <random>
 #include <string>
 
+#include "diagnostics.hpp"
 #include "document.hpp"
 
 using yagi::Encoding;
 using yagi::LineIndex;
 using yagi::Position;
+using yagi::SourceFile;
 using yagi::lsp::Document;
 using yagi::lsp::TextRange;
 using yagi::syntax::SyntaxTree;
@@ -88,6 +90,7 @@ TEST_CASE("document: thousands of random edits keep the incremental tree equal t
   Document doc("file:///r.y", "/r.y", 1, start);
   std::string expected = start;
   std::mt19937 rng(20261212);
+  size_t reused = 0;  // top-level items whose syntax findings were carried over
   for (int step = 0; step < 3000; ++step) {
     const uint32_t begin = boundary(expected, rng);
     uint32_t end = begin;
@@ -108,7 +111,22 @@ TEST_CASE("document: thousands of random edits keep the incremental tree equal t
       FAIL_CHECK("step " << step << ": trees differ for\n" << expected);
       break;
     }
+    // The syntax diagnostics that reuse unchanged items' findings equal a fresh walk.
+    const SourceFile source{0, doc.path(), doc.text(), doc.lines()};
+    yagi::DiagnosticList fresh;
+    yagi::syntax::syntax_diagnostics(doc.tree(), source, fresh);
+    const std::vector<yagi::lsp::LspDiagnostic> cached =
+        yagi::lsp::syntax_diagnostics(doc, yagi::lsp::DocsLinks{}, Encoding::kUtf8);
+    reused += doc.syntax_cache().reused;
+    REQUIRE(cached.size() == fresh.size());
+    for (size_t i = 0; i < cached.size(); ++i) {
+      const yagi::Diagnostic& d = fresh.all()[i];
+      CHECK(cached[i].bytes == d.range.bytes);
+      CHECK(cached[i].item["code"] == d.code);
+      CHECK(cached[i].item["message"] == d.message);
+    }
   }
+  CHECK(reused > 0);
 }
 
 TEST_CASE("document: positions past a line's end or the last line are clamped") {

@@ -282,10 +282,12 @@ char matching_opener(std::string_view closer) {
 
 class Collector {
  public:
-  Collector(const SyntaxTree& tree, const SourceFile& source)
-      : tree_(tree), source_(source), text_(tree.text()) {}
+  Collector(const SyntaxTree& tree, const SourceFile& source,
+            const SyntaxDiagnosticsCache::Items* previous, SyntaxDiagnosticsCache::Items* next)
+      : tree_(tree), source_(source), text_(tree.text()), previous_(previous), next_(next) {}
 
   std::vector<Finding> run();
+  size_t reused() const { return reused_; }
 
  private:
   struct Frame {
@@ -302,6 +304,10 @@ class Collector {
     uint32_t end_row = 0;
   };
 
+  void walk(TSNode node, const char* field);
+  /// Walks a top-level item, or takes its findings from the previous walk.
+  void walk_item(TSNode item, const char* field);
+  bool reuse_item(TSNode item);
   void visit(TSNode node, const char* field);
   void push(TSNode node, const char* field);
   void pop();
@@ -362,13 +368,81 @@ class Collector {
   size_t claimed_stray_end_ = SIZE_MAX;  // where the last stray `end X` reported by a closer is
   Token last_token_;
   std::vector<Finding> findings_;
+  const SyntaxDiagnosticsCache::Items* previous_;
+  SyntaxDiagnosticsCache::Items* next_;
+  // Set by the findings that depend on more than the node they are found at (recovery,
+  // unclosed constructs): an item with one of them is not cached.
+  bool contextual_ = false;
+  size_t reused_ = 0;
 };
 
 std::vector<Finding> Collector::run() {
-  TSTreeCursor cursor = ts_tree_cursor_new(tree_.root());
+  const TSNode root = tree_.root();
+  visit(root, nullptr);
+  TSTreeCursor cursor = ts_tree_cursor_new(root);
+  if (!ts_tree_cursor_goto_first_child(&cursor)) {
+    note_leaf(root);
+  } else {
+    push(root, nullptr);
+    do {
+      walk_item(ts_tree_cursor_current_node(&cursor), ts_tree_cursor_current_field_name(&cursor));
+    } while (ts_tree_cursor_goto_next_sibling(&cursor));
+    pop();
+  }
+  ts_tree_cursor_delete(&cursor);
+  return std::move(findings_);
+}
+
+void Collector::walk_item(TSNode item, const char* field) {
+  const bool cacheable = next_ != nullptr && error_depth_ == 0 && !ts_node_has_error(item);
+  if (cacheable && reuse_item(item)) return;
+  const size_t first = findings_.size();
+  contextual_ = false;
+  walk(item, field);
+  if (!cacheable || contextual_) return;
+  std::vector<SyntaxDiagnosticsCache::LocalFinding>& local = (*next_)[item.id];
+  const uint32_t start = ts_node_start_byte(item);
+  for (size_t i = first; i < findings_.size(); ++i) {
+    const Finding& f = findings_[i];
+    local.push_back({f.code,
+                     {f.range.begin - start, f.range.end - start},
+                     {f.region.begin - start, f.region.end - start},
+                     f.message});
+  }
+}
+
+bool Collector::reuse_item(TSNode item) {
+  if (previous_ == nullptr) return false;
+  const auto found = previous_->find(item.id);
+  if (found == previous_->end()) return false;
+  const uint32_t start = ts_node_start_byte(item);
+  for (const SyntaxDiagnosticsCache::LocalFinding& f : found->second) {
+    add(f.code, {f.range.begin + start, f.range.end + start},
+        {f.region.begin + start, f.region.end + start}, f.message);
+  }
+  (*next_)[item.id] = found->second;
+  // The walk would have ended on the item's last token; later findings may point behind it.
+  TSNode node = item;
+  while (ts_node_child_count(node) > 0) {
+    uint32_t i = ts_node_child_count(node);
+    TSNode child = ts_node_child(node, --i);
+    while (i > 0 &&
+           (type_of(child) == "comment" || ts_node_start_byte(child) == ts_node_end_byte(child))) {
+      child = ts_node_child(node, --i);
+    }
+    node = child;
+  }
+  note_leaf(node);
+  ++reused_;
+  return true;
+}
+
+void Collector::walk(TSNode start, const char* start_field) {
+  TSTreeCursor cursor = ts_tree_cursor_new(start);
   for (;;) {
     const TSNode node = ts_tree_cursor_current_node(&cursor);
-    const char* field = ts_tree_cursor_current_field_name(&cursor);
+    const char* field =
+        ts_node_eq(node, start) ? start_field : ts_tree_cursor_current_field_name(&cursor);
     visit(node, field);
     if (ts_tree_cursor_goto_first_child(&cursor)) {
       push(node, field);
@@ -386,7 +460,6 @@ std::vector<Finding> Collector::run() {
     if (done) break;
   }
   ts_tree_cursor_delete(&cursor);
-  return std::move(findings_);
 }
 
 void Collector::push(TSNode node, const char* field) {
@@ -558,6 +631,7 @@ void Collector::check_comment(TSNode node) {
 // ------------------------------------------------------------------ missing `end X`
 
 void Collector::on_unclosed(TSNode node) {
+  contextual_ = true;
   if (stack_.empty()) return;
   const Frame& construct = stack_.back();
   const size_t kind = construct_of(type_of(construct.node));
@@ -645,6 +719,7 @@ Fix Collector::closer_fix(uint32_t keyword, uint32_t at, std::string_view closer
 // ------------------------------------------------------------------ MISSING tokens
 
 void Collector::on_missing(TSNode node, const char* field) {
+  contextual_ = true;
   const std::string_view token = type_of(node);
   const uint32_t at = last_token_.valid ? last_token_.range.end : ts_node_start_byte(node);
   const ByteRange range{at, at};
@@ -726,6 +801,7 @@ std::string Collector::describe_missing(TSNode node, const char* field) const {
 // ------------------------------------------------------------------ ERROR nodes
 
 void Collector::on_error(TSNode node) {
+  contextual_ = true;
   std::vector<TSNode> children;
   TSTreeCursor cursor = ts_tree_cursor_new(node);
   if (ts_tree_cursor_goto_first_child(&cursor)) {
@@ -1081,8 +1157,27 @@ std::vector<Finding> drop_cascades(std::vector<Finding> findings, std::string_vi
 
 }  // namespace
 
-void syntax_diagnostics(const SyntaxTree& tree, const SourceFile& source, DiagnosticList& out) {
-  std::vector<Finding> findings = Collector(tree, source).run();
+SyntaxDiagnosticsCache::~SyntaxDiagnosticsCache() {
+  if (tree_ != nullptr) ts_tree_delete(tree_);
+}
+
+void SyntaxDiagnosticsCache::replace(Items items, const TSTree* tree) {
+  TSTree* copy = ts_tree_copy(tree);  // before the old copy goes: it may hold the same subtrees
+  if (tree_ != nullptr) ts_tree_delete(tree_);
+  tree_ = copy;
+  items_ = std::move(items);
+}
+
+void syntax_diagnostics(const SyntaxTree& tree, const SourceFile& source, DiagnosticList& out,
+                        SyntaxDiagnosticsCache* cache) {
+  SyntaxDiagnosticsCache::Items next;
+  Collector collector(tree, source, cache != nullptr ? &cache->items() : nullptr,
+                      cache != nullptr ? &next : nullptr);
+  std::vector<Finding> findings = collector.run();
+  if (cache != nullptr) {
+    cache->replace(std::move(next), tree.raw());
+    cache->reused = collector.reused();
+  }
   findings = drop_cascades(drop_string_fallout(std::move(findings), source), tree.text());
   std::stable_sort(findings.begin(), findings.end(), [](const Finding& a, const Finding& b) {
     return a.range.begin < b.range.begin;
