@@ -46,7 +46,7 @@ test('code lenses, rewritten onto the extension commands', async () => {
   assert.deepEqual(proc.arguments, [{ uri, procedure: 'tour', parameters: ['$a', '$b'] }]);
   const ev = rewritten.find((l) => l.command === 'yagi.evaluateFormula');
   assert.ok(ev, JSON.stringify(lenses));
-  assert.equal(ev.line, 18);
+  assert.equal(ev.line, 17); // 0-based: `test` is on the file's line 18
   assert.equal((ev.arguments![0] as { uri: string }).uri, uri);
   assert.match((ev.arguments![0] as { expression: string }).expression, /<"home"> in visited/);
 });
