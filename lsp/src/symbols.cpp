@@ -8,6 +8,7 @@ namespace {
 
 // LSP SymbolKind values.
 constexpr int kModule = 2;
+constexpr int kProperty = 7;
 constexpr int kField = 8;
 constexpr int kFunction = 12;
 constexpr int kVariable = 13;
@@ -39,6 +40,26 @@ struct Builder {
   }
 };
 
+/// The `precondition:` / `effect:` / `signal:` sections of an action, from the syntax tree
+/// (the AST keeps their contents, not the sections' own ranges).
+void add_sections(const Builder& b, const syntax::SyntaxTree& tree, const ast::ActionDecl& action,
+                  json& symbol) {
+  const TSNode decl = ts_node_descendant_for_byte_range(tree.root(), action.range.bytes.begin,
+                                                        action.range.bytes.end);
+  const uint32_t count = ts_node_named_child_count(decl);
+  for (uint32_t i = 0; i < count; ++i) {
+    const TSNode child = ts_node_named_child(decl, i);
+    const std::string_view type = ts_node_type(child);
+    const size_t suffix = type.rfind("_section");
+    if (suffix == std::string_view::npos || suffix + 8 != type.size()) continue;
+    const ByteRange range{ts_node_start_byte(child), ts_node_end_byte(child)};
+    const TSNode keyword = ts_node_child(child, 0);
+    const ByteRange selection{ts_node_start_byte(keyword), ts_node_end_byte(keyword)};
+    symbol["children"].push_back(
+        b.symbol(std::string(type.substr(0, suffix)), "section", kProperty, range, selection));
+  }
+}
+
 }  // namespace
 
 json document_symbols(const Analysis& analysis, Encoding encoding) {
@@ -56,8 +77,16 @@ json document_symbols(const Analysis& analysis, Encoding encoding) {
       }
       out.push_back(std::move(s));
     } else if (const auto* a = std::get_if<ast::ActionDecl>(&item.node)) {
-      out.push_back(b.callable(a->is_setting() ? "setting action" : "action", kFunction, *a,
-                               a->name, a->parameters));
+      json s = b.callable(a->is_setting() ? "setting action" : "action", kFunction, *a, a->name,
+                          a->parameters);
+      for (const ast::Variable& x : a->externals) {
+        s["children"].push_back(
+            b.symbol("$" + x.name, "external", kVariable, x.range.bytes, x.range.bytes));
+      }
+      if (analysis.file < analysis.program.trees.size() && analysis.program.trees[analysis.file]) {
+        add_sections(b, *analysis.program.trees[analysis.file], *a, s);
+      }
+      out.push_back(std::move(s));
     } else if (const auto* p = std::get_if<ast::ProcDecl>(&item.node)) {
       out.push_back(b.callable("proc", kFunction, *p, p->name, p->parameters));
     } else if (const auto* e = std::get_if<ast::EventDecl>(&item.node)) {

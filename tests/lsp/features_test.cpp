@@ -137,6 +137,14 @@ TEST_CASE("features: document symbols, folding ranges, completion") {
   CHECK(symbols[0]["children"][0]["name"] == "column 1");
   CHECK(symbols[1]["name"] == "greet");
   CHECK(symbols[1]["children"][0]["name"] == "$who");
+  // The action's sections follow its parameters, each selected at its keyword.
+  REQUIRE(symbols[1]["children"].size() == 4);
+  CHECK(symbols[1]["children"][1]["name"] == "precondition");
+  CHECK(symbols[1]["children"][1]["selectionRange"]["start"] ==
+        json{{"line", 5}, {"character", 0}});
+  CHECK(symbols[1]["children"][2]["name"] == "effect");
+  CHECK(symbols[1]["children"][3]["name"] == "signal");
+  CHECK(symbols[1]["children"][3]["range"]["start"]["line"] == 7);
   CHECK(symbols[2]["name"] == "main");
 
   const json folds = folding_ranges(a, Encoding::kUtf16);
