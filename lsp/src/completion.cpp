@@ -1,5 +1,7 @@
 #include "completion.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <set>
 #include <string_view>
 
@@ -72,14 +74,53 @@ std::optional<json> domain_values(const Analysis& analysis, uint32_t offset, Enc
   return json{{"isIncomplete", false}, {"items", items}};
 }
 
+// More candidates than this are cut (the best-ranked kept) and the list marked incomplete, so
+// the client asks again as the word grows: a 10,000-line program has thousands of names.
+constexpr size_t kMaxItems = 200;
+
+/// The part of the word before the cursor (`$` included), which the candidates must match.
+std::string_view typed_prefix(std::string_view text, uint32_t offset) {
+  uint32_t begin = std::min<uint32_t>(offset, static_cast<uint32_t>(text.size()));
+  const auto word = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '$';
+  };
+  while (begin > 0 && word(text[begin - 1])) --begin;
+  return text.substr(begin, offset - begin);
+}
+
+/// Whether the characters of `typed` appear in `label` in order, ignoring case (how editors
+/// filter completion lists; `$` is ignored so `$w` and `w` both find `$who`).
+bool matches_typed(std::string_view label, std::string_view typed) {
+  size_t at = 0;
+  for (char c : typed) {
+    if (c == '$') continue;
+    const auto lower = [](char x) { return std::tolower(static_cast<unsigned char>(x)); };
+    while (at < label.size() && lower(label[at]) != lower(c)) ++at;
+    if (at == label.size()) return false;
+    ++at;
+  }
+  return true;
+}
+
 }  // namespace
 
 json completion(const Analysis& analysis, uint32_t offset, Encoding encoding) {
   if (std::optional<json> values = domain_values(analysis, offset, encoding)) return *values;
-  json items = json::array();
+  const std::string_view typed = typed_prefix(analysis.source().text, offset);
+  // Candidates by rank (variables in scope, then declarations, then keywords), each built only
+  // if it matches what is typed.
+  std::vector<json> ranked[3];
+  size_t matched = 0;
+  auto offer = [&](int rank, const std::string& label, auto build) {
+    if (!matches_typed(label, typed)) return;
+    ++matched;
+    if (ranked[0].size() + ranked[1].size() + ranked[2].size() < kMaxItems) {
+      ranked[rank].push_back(build());
+    }
+  };
   for (std::string_view k : syntax::keywords()) {
     if (k == "sense") continue;  // parsed for old files, never offered: it is unsupported
-    items.push_back({{"label", std::string(k)}, {"kind", kKeyword}});
+    offer(2, std::string(k), [&] { return json{{"label", std::string(k)}, {"kind", kKeyword}}; });
   }
   const sema::SemanticModel& model = analysis.model;
   std::set<std::string> seen;
@@ -99,42 +140,54 @@ json completion(const Analysis& analysis, uint32_t offset, Encoding encoding) {
       case sema::SymbolKind::kFluent:
       case sema::SymbolKind::kFact:
         if (const ast::RelationDecl* r = model.relation(s.name)) {
-          std::string detail = (r->is_fact ? "fact " : "fluent ") + s.name;
-          for (const ast::Domain& d : r->columns) detail += "[" + ast::domain_text(d, 4) + "]";
-          items.push_back({{"label", s.name},
-                           {"kind", r->is_fact ? kConstant : kVariable},
-                           {"detail", detail},
-                           {"documentation", r->doc}});
+          offer(1, s.name, [&] {
+            std::string detail = (r->is_fact ? "fact " : "fluent ") + s.name;
+            for (const ast::Domain& d : r->columns) detail += "[" + ast::domain_text(d, 4) + "]";
+            return json{{"label", s.name},
+                        {"kind", r->is_fact ? kConstant : kVariable},
+                        {"detail", detail},
+                        {"documentation", r->doc}};
+          });
         }
         break;
       case sema::SymbolKind::kAction:
         if (const ast::ActionDecl* a = model.action(s.name)) {
-          items.push_back({{"label", s.name},
-                           {"kind", kFunction},
-                           {"detail", "action " + signature(s.name, a->parameters)},
-                           {"documentation", a->doc},
-                           {"insertText", snippet(s.name, a->parameters)},
-                           {"insertTextFormat", kSnippetFormat}});
+          offer(1, s.name, [&] {
+            return json{{"label", s.name},
+                        {"kind", kFunction},
+                        {"detail", "action " + signature(s.name, a->parameters)},
+                        {"documentation", a->doc},
+                        {"insertText", snippet(s.name, a->parameters)},
+                        {"insertTextFormat", kSnippetFormat}};
+          });
         }
         break;
       case sema::SymbolKind::kProcedure:
         if (const ast::ProcDecl* p = model.procedure(s.name)) {
-          items.push_back({{"label", s.name},
-                           {"kind", kFunction},
-                           {"detail", "proc " + signature(s.name, p->parameters)},
-                           {"documentation", p->doc},
-                           {"insertText", snippet(s.name, p->parameters)},
-                           {"insertTextFormat", kSnippetFormat}});
+          offer(1, s.name, [&] {
+            return json{{"label", s.name},
+                        {"kind", kFunction},
+                        {"detail", "proc " + signature(s.name, p->parameters)},
+                        {"documentation", p->doc},
+                        {"insertText", snippet(s.name, p->parameters)},
+                        {"insertTextFormat", kSnippetFormat}};
+          });
         }
         break;
       case sema::SymbolKind::kEvent:
         break;
       default:
-        items.push_back({{"label", "$" + s.name}, {"kind", kVariable}, {"detail", "variable"}});
+        offer(0, "$" + s.name, [&] {
+          return json{{"label", "$" + s.name}, {"kind", kVariable}, {"detail", "variable"}};
+        });
         break;
     }
   }
-  return json{{"isIncomplete", false}, {"items", items}};
+  json items = json::array();
+  for (std::vector<json>& group : ranked) {
+    for (json& candidate : group) items.push_back(std::move(candidate));
+  }
+  return json{{"isIncomplete", matched > items.size()}, {"items", std::move(items)}};
 }
 
 }  // namespace yagi::lsp

@@ -172,6 +172,30 @@ TEST_CASE("features: document symbols, folding ranges, completion") {
   CHECK(own_variable);
 }
 
+TEST_CASE("features: completion keeps what matches the typed word, capped and marked incomplete") {
+  Workspace ws;
+  std::string text;
+  for (int i = 0; i < 300; ++i) text += "fluent grid" + std::to_string(i) + "[String];\n";
+  text += "proc main()\n  gr";
+  const Document& doc = ws.open("untitled:many", 1, text);
+  const Analysis& a = ws.analysis(doc);
+  const json typed = completion(a, static_cast<uint32_t>(text.size()), Encoding::kUtf16);
+  CHECK(typed["isIncomplete"] == true);
+  CHECK(typed["items"].size() == 200);
+  for (const json& item : typed["items"]) {
+    const std::string label = item["label"];
+    CHECK(label.rfind("gr", 0) == 0);  // all 300 relations match `gr`, no keyword does
+  }
+  // A longer word narrows the list below the cap (letters in order, as editors filter).
+  const std::string longer = text + "id299";
+  const Document& doc2 = ws.open("untitled:many2", 1, longer);
+  const json narrowed = completion(ws.analysis(doc2), static_cast<uint32_t>(longer.size()),
+                                   Encoding::kUtf16);
+  CHECK(narrowed["isIncomplete"] == false);
+  REQUIRE(narrowed["items"].size() == 1);
+  CHECK(narrowed["items"][0]["label"] == "grid299");
+}
+
 TEST_CASE("features: completion inside a tuple offers the domain values of the column") {
   Workspace ws;
   const std::string text =
