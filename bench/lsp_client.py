@@ -7,11 +7,14 @@ It opens PROGRAM.y (by its file:// URI, so includes and the lint configuration r
 an editor) and measures, from the moment the request or notification is written to the moment
 its answer is read:
 
-  change -> syntax diagnostics   didChange (one character typed inside a procedure body, the
-                                 next change removes it) until the first publishDiagnostics
-                                 of that version (the default debounce: syntax at once)
-  change -> full diagnostics     the same with diagnosticsDelay 0 (a second server): the full
-                                 analysis (load, resolve, check, lint) of the whole program
+  change -> syntax diagnostics   didChange until the publishDiagnostics of that version, with
+                                 the debounce on: a `(` typed at the end of a statement in a
+                                 procedure body (a syntax error, published at once), the next
+                                 change removes it (published at once too); the analysis is
+                                 pushed out of the way by a long diagnosticsDelay
+  change -> full diagnostics     diagnosticsDelay 0 (a second server) and a space typed and
+                                 removed: the full analysis (load, resolve, check, lint) of the
+                                 whole program before the publication
   hover / definition / completion  at identifiers of the program, the analysis current
   formatting                     the whole document
 
@@ -120,13 +123,15 @@ def identifier_points(lines, names):
     return points
 
 
-def measure_changes(server, uri, lines, runs, rng, full):
-    samples, version = [], 1
+def measure_changes(server, uri, lines, runs, rng, typed):
+    """Types `typed` at the end of a random statement line and removes it again, timing each
+    change until the first publication of its version. Returns (samples, publications)."""
+    samples, publications, version = [], [], 1
     points = editing_points(lines)
     for _ in range(runs):
         line = rng.choice(points)
-        column = len(lines[line])  # a space at the end of the line, then removed again
-        for text, end in ((" ", column), ("", column + 1)):
+        column = len(lines[line])
+        for text, end in ((typed, column), ("", column + len(typed))):
             version += 1
             change = {"range": {"start": {"line": line, "character": column},
                                 "end": {"line": line, "character": end}}, "text": text}
@@ -134,11 +139,14 @@ def measure_changes(server, uri, lines, runs, rng, full):
                 server.notify("textDocument/didChange", {
                     "textDocument": {"uri": uri, "version": version}, "contentChanges": [change]})
                 return server.wait_diagnostics(uri, version)
-            ms, _ = timed(act)
+            ms, published = timed(act)
             samples.append(ms)
-            if not full:
-                server.wait_diagnostics(uri, version)  # the debounced analysis, not timed
-    return samples
+            publications.append(published)
+    return samples, publications, version
+
+
+def syntax_codes(diagnostics):
+    return [d["code"] for d in diagnostics if d["code"] in ("E001", "E002", "E003", "E004", "E005")]
 
 
 def main():
@@ -157,14 +165,19 @@ def main():
     rng = random.Random(1)
     results = {"lines": len(lines) - 1, "bytes": len(text.encode("utf-8"))}
 
-    # Phase 1: the default debounce; requests against a current analysis.
-    server = Server(args.binary, {"diagnosticsDelay": 20})
+    # Phase 1: the debounce on; requests against a current analysis.
+    server = Server(args.binary, {"diagnosticsDelay": 3000})
     open_ms, _ = timed(lambda: (server.notify("textDocument/didOpen", {"textDocument": {
         "uri": uri, "languageId": "yagi", "version": 1, "text": text}}),
         server.wait_diagnostics(uri, 1)))
     results["open_to_diagnostics_ms"] = round(open_ms, 1)
-    results["change_to_syntax_diagnostics"] = summary(
-        measure_changes(server, uri, lines, args.runs, rng, full=False))
+    samples, publications, version = measure_changes(server, uri, lines, args.runs, rng, "(")
+    # Every insertion must have been published with its syntax error, every removal without.
+    for i, published in enumerate(publications):
+        if bool(syntax_codes(published)) != (i % 2 == 0):
+            raise RuntimeError(f"change {i}: unexpected publication {syntax_codes(published)}")
+    results["change_to_syntax_diagnostics"] = summary(samples)
+    server.wait_diagnostics(uri, version)  # the debounced analysis of the last change
     points = identifier_points(lines, names)
     for method, key in (("textDocument/hover", "hover"), ("textDocument/definition", "definition"),
                         ("textDocument/completion", "completion")):
@@ -190,8 +203,8 @@ def main():
     server.notify("textDocument/didOpen", {"textDocument": {
         "uri": uri, "languageId": "yagi", "version": 1, "text": text}})
     server.wait_diagnostics(uri, 1)
-    results["change_to_full_diagnostics"] = summary(
-        measure_changes(server, uri, lines, max(5, args.runs // 2), rng, full=True))
+    samples, _, _ = measure_changes(server, uri, lines, max(5, args.runs // 2), rng, " ")
+    results["change_to_full_diagnostics"] = summary(samples)
     results["peak_memory_mb_synchronous"] = round(server.peak_memory_mb(), 1)
     server.close()
 

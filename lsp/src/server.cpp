@@ -308,7 +308,8 @@ void Server::did_open(const json& params) {
 
 void Server::did_change(const json& params) {
   Document& doc = document(params);
-  std::vector<LspDiagnostic>& stale = published_[doc.uri()];
+  std::vector<LspDiagnostic>& shown = published_[doc.uri()];
+  bool touched = false;
   for (const json& change : params.at("contentChanges")) {
     std::optional<TextRange> range;
     if (change.contains("range")) {
@@ -317,19 +318,22 @@ void Server::did_change(const json& params) {
     }
     const std::optional<ByteEdit> edit =
         doc.apply_change(range, change.at("text").get<std::string>(), encoding_);
+    const size_t before = shown.size();
     std::vector<LspDiagnostic> kept;
-    for (LspDiagnostic& d : stale) {
+    for (LspDiagnostic& d : shown) {
       if (!edit) break;  // the whole text was replaced: nothing old still applies
       if (const std::optional<ByteRange> moved = shift_through(d.bytes, *edit)) {
         d.bytes = *moved;
         kept.push_back(std::move(d));
       }
     }
-    stale = std::move(kept);
+    // An edit that replaced everything or touched a shown finding changes what is shown.
+    touched = touched || !edit || kept.size() < before;
+    shown = std::move(kept);
   }
   doc.set_version(text_document(params).value("version", doc.version()));
   workspace_.changed();
-  if (diagnostics_delay_.count() > 0) publish_syntax_now(doc);
+  if (diagnostics_delay_.count() > 0) publish_syntax_now(doc, touched);
   schedule_publish(doc);
   for (Document* other : workspace_.dependents(doc.path())) schedule_publish(*other);
 }
@@ -350,19 +354,42 @@ void Server::schedule_publish(const Document& document) {
   });
 }
 
-void Server::publish_syntax_now(const Document& document) {
-  std::vector<LspDiagnostic> shown = syntax_diagnostics(document, links_, encoding_);
-  for (const LspDiagnostic& stale : published_[document.uri()]) {
-    LspDiagnostic& d = shown.emplace_back(stale);
-    d.item["range"] = to_range(document.lines(), document.text(), d.bytes, encoding_);
+namespace {
+
+bool same_findings(const std::vector<LspDiagnostic>& a, const std::vector<LspDiagnostic>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const LspDiagnostic& x, const LspDiagnostic& y) {
+                      return x.bytes == y.bytes && x.item["code"] == y.item["code"] &&
+                             x.item["message"] == y.item["message"];
+                    });
+}
+
+}  // namespace
+
+void Server::publish_syntax_now(const Document& document, bool touched) {
+  std::vector<LspDiagnostic>& published = published_[document.uri()];
+  std::vector<LspDiagnostic> fresh = syntax_diagnostics(document, links_, encoding_);
+  std::vector<LspDiagnostic> old_syntax;
+  for (const LspDiagnostic& d : published) {
+    if (d.syntax) old_syntax.push_back(d);
   }
-  std::stable_sort(shown.begin(), shown.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
+  // Editors move the markers they show with the text, so when the syntax errors are the
+  // ones already shown (moved by the edit, none of them touched) there is nothing new to say
+  // before the analysis.
+  if (!touched && same_findings(fresh, old_syntax)) return;
+  for (const LspDiagnostic& d : published) {
+    if (d.syntax) continue;
+    LspDiagnostic& moved = fresh.emplace_back(d);
+    moved.item["range"] = to_range(document.lines(), document.text(), d.bytes, encoding_);
+  }
+  std::stable_sort(fresh.begin(), fresh.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
     return a.bytes.begin < b.bytes.begin;
   });
+  published = fresh;
   dispatcher_.notify("textDocument/publishDiagnostics",
                      {{"uri", document.uri()},
                       {"version", document.version()},
-                      {"diagnostics", to_json(std::move(shown))}});
+                      {"diagnostics", to_json(std::move(fresh))}});
 }
 
 void Server::did_close(const json& params) {
@@ -403,11 +430,7 @@ void Server::publish(const Document& document) {
   const Analysis& analysis = workspace_.analysis(document);
   report_config_error(analysis);
   std::vector<LspDiagnostic> all = lsp_diagnostics(analysis, links_, encoding_);
-  std::vector<LspDiagnostic>& semantic = published_[document.uri()];
-  semantic.clear();
-  for (const LspDiagnostic& d : all) {
-    if (!d.syntax) semantic.push_back(d);
-  }
+  published_[document.uri()] = all;
   dispatcher_.notify("textDocument/publishDiagnostics", {{"uri", document.uri()},
                                                          {"version", document.version()},
                                                          {"diagnostics", to_json(std::move(all))}});

@@ -31,9 +31,10 @@ class Server {
   /// Publishes every diagnostic of `document` (analysing it if needed).
   void publish(const Document& document);
   /// Publishes the syntax diagnostics of `document`'s current tree with the last published
-  /// semantic and lint findings moved through the edits since; the full set follows after
-  /// the debounce delay.
-  void publish_syntax_now(const Document& document);
+  /// semantic and lint findings moved through the edits since, unless the syntax errors are
+  /// the ones already shown (and no shown finding was `touched` by the edits); the full set follows
+  /// after the debounce delay.
+  void publish_syntax_now(const Document& document, bool touched);
   /// Publishes `document` in full after the debounce delay (at once when the delay is 0).
   void schedule_publish(const Document& document);
   /// `initialized`: starts the workspace scan of the roots `initialize` named.
@@ -64,8 +65,8 @@ class Server {
   /// Debounce of semantic and lint diagnostics after an edit (initializationOptions
   /// `diagnosticsDelay`, in ms).
   std::chrono::milliseconds diagnostics_delay_{150};
-  /// The semantic and lint findings last published for each open document (by URI), kept
-  /// in step with its edits.
+  /// The diagnostics last published for each open document (by URI), kept in step with its
+  /// edits.
   std::map<std::string, std::vector<LspDiagnostic>> published_;
   SemanticTokensCache semantic_tokens_;
   Settings settings_;

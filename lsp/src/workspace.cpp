@@ -62,6 +62,7 @@ const Analysis& Workspace::analysis(const Document& document) {
   if (cached.analysis && cached.generation == generation_) return *cached.analysis;
   std::map<std::string, const Document*> open;
   for (const auto& [uri, doc] : documents_) open[doc->path()] = doc.get();
+  cached.analysis.reset();  // the old one goes first: two of them at once double the peak
   cached.analysis = analyze(document, open, lint_config_);
   cached.generation = generation_;
   return *cached.analysis;
