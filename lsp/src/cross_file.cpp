@@ -1,9 +1,9 @@
 #include "cross_file.hpp"
 
-#include <utility>
 #include <cstdint>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "lookup.hpp"
 #include "protocol/log.hpp"

@@ -57,6 +57,14 @@ std::string core_code_name(const std::string& code) {
   return code;
 }
 
+LspDiagnostic finish(ByteRange bytes, bool syntax, json item) {
+  json rest = item;
+  rest.erase("range");
+  std::string body = rest.dump();
+  body = body.substr(1, body.size() - 2);  // without the braces
+  return {bytes, syntax, std::move(item), std::move(body)};
+}
+
 json base_item(const Diagnostic& d, const std::string& name, const SourceFile& source,
                const DocsLinks& links, Encoding encoding) {
   json item{{"range", to_range(source, d.range.bytes, encoding)},
@@ -94,8 +102,8 @@ std::vector<LspDiagnostic> lsp_diagnostics(const Analysis& analysis, const DocsL
   for (const lint::Finding& f : analysis.lint.findings) {
     const Diagnostic& d = f.diagnostic;
     if (d.range.file != analysis.file) continue;
-    out.push_back(
-        {d.range.bytes, is_syntax_code(d.code), to_lsp_diagnostic(analysis, f, links, encoding)});
+    out.push_back(finish(d.range.bytes, is_syntax_code(d.code),
+                         to_lsp_diagnostic(analysis, f, links, encoding)));
   }
   return out;
 }
@@ -108,9 +116,24 @@ std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const Do
   std::vector<LspDiagnostic> out;
   for (const Diagnostic& d : found.all()) {
     out.push_back(
-        {d.range.bytes, true, base_item(d, core_code_name(d.code), source, links, encoding)});
+        finish(d.range.bytes, true, base_item(d, core_code_name(d.code), source, links, encoding)));
   }
   return out;
+}
+
+std::string publish_params(const std::string& uri, int version,
+                           const std::vector<LspDiagnostic>& diagnostics, const LineIndex& lines,
+                           std::string_view text, Encoding encoding) {
+  std::string out = R"({"uri":)" + json(uri).dump() + R"(,"version":)" + std::to_string(version) +
+                    R"(,"diagnostics":[)";
+  for (size_t i = 0; i < diagnostics.size(); ++i) {
+    if (i > 0) out += ',';
+    out += R"({"range":)";
+    out += to_range(lines, text, diagnostics[i].bytes, encoding).dump();
+    if (!diagnostics[i].body.empty()) out += ',' + diagnostics[i].body;
+    out += '}';
+  }
+  return out + "]}";
 }
 
 json to_json(std::vector<LspDiagnostic>&& diagnostics) {

@@ -24,7 +24,16 @@ struct LspDiagnostic {
   ByteRange bytes;
   bool syntax = false;  // from the parser (E001–E005), not from resolution or the linter
   json item;
+  /// `item` serialized without its range and outer braces (`"severity":1,...`): publishing
+  /// thousands of findings again after an edit only serializes their moved ranges.
+  std::string body;
 };
+
+/// The params of a publishDiagnostics notification as JSON text, each range computed from
+/// its `bytes` in `text` (the document as it is now).
+std::string publish_params(const std::string& uri, int version,
+                           const std::vector<LspDiagnostic>& diagnostics, const LineIndex& lines,
+                           std::string_view text, Encoding encoding);
 
 /// One finding of the document of `analysis` as an LSP Diagnostic.
 json to_lsp_diagnostic(const Analysis& analysis, const lint::Finding& finding,

@@ -1,5 +1,7 @@
 // yagi-lsp: the YAGI language server (JSON-RPC over stdio), or `--check FILE`.
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -20,10 +22,15 @@ int main(int argc, char** argv) {
     std::cerr << usage;
     return 2;
   }
+  // Every change allocates buffers of the document's size (its text, the line index, the
+  // diagnostics message). Above glibc's mmap threshold each would be fresh pages, faulted in
+  // anew on every keystroke; from the heap they are reused.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
   // Runs started from the editor must not touch the protocol's stdin and stdout.
   const yagi::lsp::protocol::StdioChannel channel = yagi::lsp::protocol::isolate_stdio();
-  yagi::lsp::protocol::Dispatcher dispatcher([&channel](const nlohmann::json& message) {
-    yagi::lsp::protocol::write_all(channel.output, yagi::lsp::protocol::frame(message.dump()));
+  yagi::lsp::protocol::Dispatcher dispatcher([&channel](const std::string& message) {
+    yagi::lsp::protocol::write_all(channel.output, yagi::lsp::protocol::frame(message));
   });
   yagi::lsp::Server server(dispatcher);
   return yagi::lsp::protocol::run_message_loop(channel.input, dispatcher);

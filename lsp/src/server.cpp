@@ -354,42 +354,36 @@ void Server::schedule_publish(const Document& document) {
   });
 }
 
-namespace {
-
-bool same_findings(const std::vector<LspDiagnostic>& a, const std::vector<LspDiagnostic>& b) {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
-                    [](const LspDiagnostic& x, const LspDiagnostic& y) {
-                      return x.bytes == y.bytes && x.item["code"] == y.item["code"] &&
-                             x.item["message"] == y.item["message"];
-                    });
-}
-
-}  // namespace
-
 void Server::publish_syntax_now(const Document& document, bool touched) {
   std::vector<LspDiagnostic>& published = published_[document.uri()];
   std::vector<LspDiagnostic> fresh = syntax_diagnostics(document, links_, encoding_);
-  std::vector<LspDiagnostic> old_syntax;
+  std::vector<const LspDiagnostic*> old_syntax;
   for (const LspDiagnostic& d : published) {
-    if (d.syntax) old_syntax.push_back(d);
+    if (d.syntax) old_syntax.push_back(&d);
   }
   // Editors move the markers they show with the text, so when the syntax errors are the
   // ones already shown (moved by the edit, none of them touched) there is nothing new to say
   // before the analysis.
-  if (!touched && same_findings(fresh, old_syntax)) return;
-  for (const LspDiagnostic& d : published) {
-    if (d.syntax) continue;
-    LspDiagnostic& moved = fresh.emplace_back(d);
-    moved.item["range"] = to_range(document.lines(), document.text(), d.bytes, encoding_);
+  const bool same = std::equal(fresh.begin(), fresh.end(), old_syntax.begin(), old_syntax.end(),
+                               [](const LspDiagnostic& x, const LspDiagnostic* y) {
+                                 return x.bytes == y->bytes && x.body == y->body;
+                               });
+  if (!touched && same) return;
+  for (LspDiagnostic& d : published) {
+    if (!d.syntax) fresh.push_back(std::move(d));
   }
   std::stable_sort(fresh.begin(), fresh.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
     return a.bytes.begin < b.bytes.begin;
   });
-  published = fresh;
-  dispatcher_.notify("textDocument/publishDiagnostics",
-                     {{"uri", document.uri()},
-                      {"version", document.version()},
-                      {"diagnostics", to_json(std::move(fresh))}});
+  published = std::move(fresh);
+  send_diagnostics(document, published);
+}
+
+void Server::send_diagnostics(const Document& document,
+                              const std::vector<LspDiagnostic>& diagnostics) {
+  dispatcher_.notify_serialized("textDocument/publishDiagnostics",
+                                publish_params(document.uri(), document.version(), diagnostics,
+                                               document.lines(), document.text(), encoding_));
 }
 
 void Server::did_close(const json& params) {
@@ -429,11 +423,9 @@ void Server::publish(const Document& document) {
   dispatcher_.timers().cancel("diagnostics " + document.uri());
   const Analysis& analysis = workspace_.analysis(document);
   report_config_error(analysis);
-  std::vector<LspDiagnostic> all = lsp_diagnostics(analysis, links_, encoding_);
-  published_[document.uri()] = all;
-  dispatcher_.notify("textDocument/publishDiagnostics", {{"uri", document.uri()},
-                                                         {"version", document.version()},
-                                                         {"diagnostics", to_json(std::move(all))}});
+  std::vector<LspDiagnostic>& published = published_[document.uri()];
+  published = lsp_diagnostics(analysis, links_, encoding_);
+  send_diagnostics(document, published);
 }
 
 }  // namespace yagi::lsp

@@ -35,6 +35,8 @@ class Server {
   /// the ones already shown (and no shown finding was `touched` by the edits); the full set follows
   /// after the debounce delay.
   void publish_syntax_now(const Document& document, bool touched);
+  /// Sends `diagnostics` (in `document`'s current bytes) with the document's version.
+  void send_diagnostics(const Document& document, const std::vector<LspDiagnostic>& diagnostics);
   /// Publishes `document` in full after the debounce delay (at once when the delay is 0).
   void schedule_publish(const Document& document);
   /// `initialized`: starts the workspace scan of the roots `initialize` named.

@@ -23,7 +23,8 @@ namespace {
 struct Harness {
   std::mutex mutex;
   std::vector<json> sent;
-  Dispatcher dispatcher{[this](const json& m) {
+  Dispatcher dispatcher{[this](const std::string& text) {
+    const json m = json::parse(text);
     const std::lock_guard<std::mutex> lock(mutex);
     sent.push_back(m);
   }};
@@ -164,7 +165,8 @@ TEST_CASE("deferred: notifications from several threads arrive whole and all") {
   std::atomic<int> concurrent{0};
   std::atomic<bool> overlapped{false};
   std::vector<json> sent;
-  Dispatcher dispatcher([&](const json& m) {
+  Dispatcher dispatcher([&](const std::string& text) {
+    const json m = json::parse(text);
     if (concurrent.fetch_add(1) != 0) overlapped = true;
     sent.push_back(m);
     concurrent.fetch_sub(1);

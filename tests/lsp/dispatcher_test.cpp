@@ -12,7 +12,10 @@ namespace {
 
 struct Harness {
   std::vector<json> sent;
-  Dispatcher dispatcher{[this](const json& m) { sent.push_back(m); }};
+  Dispatcher dispatcher{[this](const std::string& text) {
+    const json m = json::parse(text);
+    sent.push_back(m);
+  }};
 
   json request(int id, const std::string& method, json params = json::object()) {
     dispatcher.handle({{"jsonrpc", "2.0"}, {"id", id}, {"method", method}, {"params", params}});

@@ -189,8 +189,8 @@ TEST_CASE("features: completion keeps what matches the typed word, capped and ma
   // A longer word narrows the list below the cap (letters in order, as editors filter).
   const std::string longer = text + "id299";
   const Document& doc2 = ws.open("untitled:many2", 1, longer);
-  const json narrowed = completion(ws.analysis(doc2), static_cast<uint32_t>(longer.size()),
-                                   Encoding::kUtf16);
+  const json narrowed =
+      completion(ws.analysis(doc2), static_cast<uint32_t>(longer.size()), Encoding::kUtf16);
   CHECK(narrowed["isIncomplete"] == false);
   REQUIRE(narrowed["items"].size() == 1);
   CHECK(narrowed["items"][0]["label"] == "grid299");

@@ -29,7 +29,7 @@ int run(const std::string& input, std::vector<json>& sent, int& runs) {
   REQUIRE(input.size() < 65536);  // fits in the pipe's buffer, so writing cannot block
   REQUIRE(::write(fds[1], input.data(), input.size()) == static_cast<ssize_t>(input.size()));
   ::close(fds[1]);
-  Dispatcher dispatcher([&sent](const json& m) { sent.push_back(m); });
+  Dispatcher dispatcher([&sent](const std::string& text) { sent.push_back(json::parse(text)); });
   dispatcher.on_request("x/run", [&runs](const json&) { return ++runs; });
   dispatcher.on_request("x/slow", [](const json&) {
     std::this_thread::sleep_for(std::chrono::milliseconds(60));

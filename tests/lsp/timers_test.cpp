@@ -49,7 +49,7 @@ TEST_CASE("published diagnostics follow edits and are dropped where the edit tou
   CHECK(shift_through(ByteRange{0, 1}, insert_before) == ByteRange{0, 1});
   CHECK(shift_through(ByteRange{0, 2}, insert_before) == ByteRange{0, 2});  // ends where it begins
   CHECK_FALSE(shift_through(ByteRange{1, 4}, insert_before));               // straddles it
-  const ByteEdit remove{4, 9, 4};  // bytes 4..9 deleted
+  const ByteEdit remove{4, 9, 4};                                           // bytes 4..9 deleted
   CHECK(shift_through(ByteRange{9, 11}, remove) == ByteRange{4, 6});
   CHECK_FALSE(shift_through(ByteRange{5, 6}, remove));
   CHECK_FALSE(shift_through(ByteRange{3, 5}, remove));

@@ -11,9 +11,10 @@ namespace detail {
 struct Channel {
   explicit Channel(Dispatcher::Sender s) : sender(std::move(s)) {}
 
-  void send(const json& message) {
+  void send(const json& message) { send_text(message.dump()); }
+  void send_text(const std::string& text) {
     const std::lock_guard<std::mutex> lock(send_mutex);
-    sender(message);
+    sender(text);
   }
 
   Dispatcher::Sender sender;
@@ -124,6 +125,11 @@ void Dispatcher::send(const json& message) { channel_->send(message); }
 
 void Dispatcher::notify(const std::string& method, json params) {
   send(make_notification(method, std::move(params)));
+}
+
+void Dispatcher::notify_serialized(const std::string& method, const std::string& params) {
+  channel_->send_text(R"({"jsonrpc":"2.0","method":)" + json(method).dump() + R"(,"params":)" +
+                      params + "}");
 }
 
 void Dispatcher::request(const std::string& method, json params, ResponseHandler on_response) {

@@ -67,7 +67,8 @@ const char* encoding_name(PositionEncoding encoding);
 
 class Dispatcher {
  public:
-  using Sender = std::function<void(const json&)>;
+  /// Writes one serialized message (JSON text) to the client.
+  using Sender = std::function<void(const std::string& message)>;
   using RequestHandler = std::function<json(const json& params)>;
   /// Answers through `reply`, now or later from any thread; throwing before answering
   /// answers the error, like a RequestHandler.
@@ -96,6 +97,9 @@ class Dispatcher {
 
   /// Sends a notification to the client. Thread-safe.
   void notify(const std::string& method, json params);
+  /// The same with `params` already serialized (JSON text the caller vouches for), for large
+  /// notifications the server assembles from cached pieces. Thread-safe.
+  void notify_serialized(const std::string& method, const std::string& params);
   /// Sends a request to the client (ids "yagi-lsp/1", "yagi-lsp/2", ...); `on_response` runs
   /// on the message loop's thread when the answer comes. Thread-safe.
   void request(const std::string& method, json params, ResponseHandler on_response);
