@@ -1,14 +1,16 @@
 // yagi-lsp: the YAGI language server (JSON-RPC over stdio), or `--check FILE`.
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <iostream>
-#include <mutex>
 #include <string>
 
 #include "check_mode.hpp"
 #include "protocol/dispatcher.hpp"
 #include "protocol/framing.hpp"
 #include "protocol/message_loop.hpp"
+#include "protocol/stdio.hpp"
 #include "server.hpp"
 
 int main(int argc, char** argv) {
@@ -20,13 +22,16 @@ int main(int argc, char** argv) {
     std::cerr << usage;
     return 2;
   }
-  std::mutex output;  // the workspace scan thread notifies too
-  yagi::lsp::protocol::Dispatcher dispatcher([&output](const nlohmann::json& message) {
-    const std::string framed = yagi::lsp::protocol::frame(message.dump());
-    const std::lock_guard<std::mutex> lock(output);
-    std::fwrite(framed.data(), 1, framed.size(), stdout);
-    std::fflush(stdout);
+  // Every change allocates buffers of the document's size (its text, the line index, the
+  // diagnostics message). Above glibc's mmap threshold each would be fresh pages, faulted in
+  // anew on every keystroke; from the heap they are reused.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
+  // Runs started from the editor must not touch the protocol's stdin and stdout.
+  const yagi::lsp::protocol::StdioChannel channel = yagi::lsp::protocol::isolate_stdio();
+  yagi::lsp::protocol::Dispatcher dispatcher([&channel](const std::string& message) {
+    yagi::lsp::protocol::write_all(channel.output, yagi::lsp::protocol::frame(message));
   });
   yagi::lsp::Server server(dispatcher);
-  return yagi::lsp::protocol::run_message_loop(0, dispatcher);
+  return yagi::lsp::protocol::run_message_loop(channel.input, dispatcher);
 }

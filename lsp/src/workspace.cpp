@@ -51,11 +51,18 @@ std::vector<Document*> Workspace::dependents(const std::string& path) {
   return out;
 }
 
+std::map<std::string, std::string> Workspace::open_texts() const {
+  std::map<std::string, std::string> out;
+  for (const auto& [uri, doc] : documents_) out[doc->path()] = doc->text();
+  return out;
+}
+
 const Analysis& Workspace::analysis(const Document& document) {
   Cached& cached = cache_[document.uri()];
   if (cached.analysis && cached.generation == generation_) return *cached.analysis;
   std::map<std::string, const Document*> open;
   for (const auto& [uri, doc] : documents_) open[doc->path()] = doc.get();
+  cached.analysis.reset();  // the old one goes first: two of them at once double the peak
   cached.analysis = analyze(document, open, lint_config_);
   cached.generation = generation_;
   return *cached.analysis;

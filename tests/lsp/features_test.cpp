@@ -137,6 +137,14 @@ TEST_CASE("features: document symbols, folding ranges, completion") {
   CHECK(symbols[0]["children"][0]["name"] == "column 1");
   CHECK(symbols[1]["name"] == "greet");
   CHECK(symbols[1]["children"][0]["name"] == "$who");
+  // The action's sections follow its parameters, each selected at its keyword.
+  REQUIRE(symbols[1]["children"].size() == 4);
+  CHECK(symbols[1]["children"][1]["name"] == "precondition");
+  CHECK(symbols[1]["children"][1]["selectionRange"]["start"] ==
+        json{{"line", 5}, {"character", 0}});
+  CHECK(symbols[1]["children"][2]["name"] == "effect");
+  CHECK(symbols[1]["children"][3]["name"] == "signal");
+  CHECK(symbols[1]["children"][3]["range"]["start"]["line"] == 7);
   CHECK(symbols[2]["name"] == "main");
 
   const json folds = folding_ranges(a, Encoding::kUtf16);
@@ -162,6 +170,30 @@ TEST_CASE("features: document symbols, folding ranges, completion") {
     own_variable = own_variable || item["label"] == "$who";
   }
   CHECK(own_variable);
+}
+
+TEST_CASE("features: completion keeps what matches the typed word, capped and marked incomplete") {
+  Workspace ws;
+  std::string text;
+  for (int i = 0; i < 300; ++i) text += "fluent grid" + std::to_string(i) + "[String];\n";
+  text += "proc main()\n  gr";
+  const Document& doc = ws.open("untitled:many", 1, text);
+  const Analysis& a = ws.analysis(doc);
+  const json typed = completion(a, static_cast<uint32_t>(text.size()), Encoding::kUtf16);
+  CHECK(typed["isIncomplete"] == true);
+  CHECK(typed["items"].size() == 200);
+  for (const json& item : typed["items"]) {
+    const std::string label = item["label"];
+    CHECK(label.rfind("gr", 0) == 0);  // all 300 relations match `gr`, no keyword does
+  }
+  // A longer word narrows the list below the cap (letters in order, as editors filter).
+  const std::string longer = text + "id299";
+  const Document& doc2 = ws.open("untitled:many2", 1, longer);
+  const json narrowed =
+      completion(ws.analysis(doc2), static_cast<uint32_t>(longer.size()), Encoding::kUtf16);
+  CHECK(narrowed["isIncomplete"] == false);
+  REQUIRE(narrowed["items"].size() == 1);
+  CHECK(narrowed["items"][0]["label"] == "grid299");
 }
 
 TEST_CASE("features: completion inside a tuple offers the domain values of the column") {
