@@ -10,15 +10,19 @@
 //    third byte is 255: a 2-byte length and the text) and then sends up to 64 requests and
 //    notifications chosen by the bytes, at positions and ranges from the bytes.
 //
-// Invariants: nothing escapes the dispatcher; every message the server sends serialises; in a
-// scripted session every request is answered exactly once and never with InternalError
+// Invariants: nothing escapes the dispatcher; every message the server sends is valid JSON; in a
+// scripted session every request is answered exactly once (a yagi.run at most once: it may
+// still be running) and never with InternalError
 // (the harness sends only well-formed params, so an internal error is a handler's bug).
 //
 // Workspace roots (rootUri, rootPath, workspaceFolders) are removed from `initialize`: the
-// workspace scan would read the machine's directories on a background thread.
+// workspace scan would read the machine's directories on a background thread. Every
+// `backend` other than console or sim:... in any message becomes console (tame_backends).
 
 #include <chrono>
 #include <map>
+#include <mutex>
+#include <set>
 #include <string>
 
 #include "protocol/dispatcher.hpp"
@@ -58,6 +62,15 @@ const char* const kInsertions[] = {"x",         "\n",     "(",
                                    "{<\"a\">}", "/*",     "// c\n",
                                    ""};
 
+const char* const kEvaluations[] = {"greeted",
+                                    "exists <$x> in greeted such true",
+                                    "<\"alice\"> in greeted",
+                                    "f",
+                                    "g == {}",
+                                    "(",
+                                    "$x",
+                                    "u"};
+
 const char* const kPositionMethods[] = {
     "textDocument/hover",         "textDocument/definition",
     "textDocument/references",    "textDocument/documentHighlight",
@@ -79,22 +92,46 @@ void strip_roots(json& message) {
   params->erase("workspaceFolders");
 }
 
+/// Every `backend` (yagi.run arguments, run settings) other than console or sim becomes
+/// console: a fuzzed `process:COMMAND` would run a command, `plugin:PATH` load a library.
+void tame_backends(json& value) {
+  if (value.is_object()) {
+    for (auto& [key, item] : value.items()) {
+      if (key == "backend" && item.is_string()) {
+        const std::string spec = item.get<std::string>();
+        if (spec != "console" && !spec.starts_with("sim:")) item = "console";
+      } else {
+        tame_backends(item);
+      }
+    }
+  } else if (value.is_array()) {
+    for (json& item : value) tame_backends(item);
+  }
+}
+
 class Session {
  public:
-  Session() : dispatcher_([this](const json& message) { sent(message); }), server_(dispatcher_) {}
+  Session()
+      : dispatcher_([this](const std::string& message) { sent(message); }), server_(dispatcher_) {}
 
   void handle(json message) {
     if (dispatcher_.exited()) return;
     strip_roots(message);
+    tame_backends(message);
     dispatcher_.handle(message);
     // Deferred work (debounced diagnostics) runs as if its time had come.
     dispatcher_.timers().run_due(lsp::protocol::Timers::Clock::now() + std::chrono::hours(1));
   }
 
   /// Sends a request with the next id; remembers it must be answered.
-  void request(const std::string& method, json params) {
+  void request(const std::string& method, json params, bool answered_later = false) {
     const int id = ++last_id_;
-    answers_[id] = 0;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      answers_[id] = 0;
+      methods_[id] = method;
+      if (answered_later) later_.insert(id);
+    }
     handle(json{{"jsonrpc", "2.0"}, {"id", id}, {"method", method}, {"params", std::move(params)}});
   }
   void notify(const std::string& method, json params) {
@@ -104,37 +141,53 @@ class Session {
   bool exited() const { return dispatcher_.exited(); }
   int last_id() const { return last_id_; }
 
-  /// Every request answered once (unless `exit` came first), none with InternalError.
-  void check_answers() const {
+  /// Every message the server sent was valid JSON.
+  void check_sent() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    require(invalid_json_.empty(), "the server sent invalid JSON: " + invalid_json_);
+  }
+
+  /// Every request answered once (unless `exit` came first, or it is a run still going),
+  /// none with InternalError.
+  void check_answers() {
+    const std::lock_guard<std::mutex> lock(mutex_);
     for (const auto& [id, count] : answers_) {
-      require(
-          count == 1 || (count == 0 && dispatcher_.exited()),
-          "request " + std::to_string(id) + " was answered " + std::to_string(count) + " times");
+      require(count == 1 || (count == 0 && (dispatcher_.exited() || later_.count(id) != 0)),
+              "request " + std::to_string(id) + " (" + methods_[id] + ") was answered " +
+                  std::to_string(count) + " times");
     }
     require(internal_error_.empty(), "a well-formed request failed: " + internal_error_);
   }
 
  private:
-  void sent(const json& message) {
-    const std::string framed = lsp::protocol::frame(message.dump());  // must not throw
-    (void)framed;
+  /// The sender: called on the message thread, and on a run's worker thread.
+  void sent(const std::string& text) {
+    const json message = json::parse(text, nullptr, false);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (message.is_discarded() && invalid_json_.empty()) invalid_json_ = excerpt(text);
     if (!message.is_object() || message.contains("method")) return;
     const auto id = message.find("id");
     if (id != message.end() && id->is_number_integer()) {
       const auto it = answers_.find(id->get<int>());
       if (it != answers_.end()) ++it->second;
     }
-    if (message.contains("error") && message["error"].value("code", 0) == -32603 &&
-        internal_error_.empty()) {
+    if (message.contains("error") && message["error"].is_object() &&
+        message["error"].value("code", 0) == -32603 && internal_error_.empty()) {
       internal_error_ = message["error"].value("message", std::string());
     }
   }
 
+  // What the sender records comes first: a run's worker may still send while the server
+  // (and so its worker) is being destroyed.
+  std::mutex mutex_;
+  std::map<int, int> answers_;
+  std::map<int, std::string> methods_;
+  std::set<int> later_;  // yagi.run: answered when the run ends, on its worker thread
+  std::string internal_error_;
+  std::string invalid_json_;  // the first message sent that does not parse
+  int last_id_ = 0;
   lsp::protocol::Dispatcher dispatcher_;
   lsp::Server server_;
-  std::map<int, int> answers_;
-  std::string internal_error_;
-  int last_id_ = 0;
 };
 
 void raw_stream(ByteReader& in) {
@@ -152,6 +205,7 @@ void raw_stream(ByteReader& in) {
       session.handle(std::move(value));
     }
   }
+  session.check_sent();
 }
 
 json position(ByteReader& in) {
@@ -281,9 +335,33 @@ void scripted(ByteReader& in) {
         session.notify("$/cancelRequest", json{{"id", session.last_id() + (kind >= 128 ? 1 : 0)}});
         break;
       case 13:
-        session.request(kind >= 128 ? "textDocument/hover" : "yagi/unknown",
-                        json{{"textDocument", {{"uri", "file:///fuzz/not-open.y"}}},
-                             {"position", position(in)}});
+        if (kind >= 192) {
+          session.request("textDocument/hover",
+                          json{{"textDocument", {{"uri", "file:///fuzz/not-open.y"}}},
+                               {"position", position(in)}});
+        } else if (kind >= 128) {
+          session.request(
+              "workspace/executeCommand",
+              json{{"command", "yagi.evaluate"},
+                   {"arguments",
+                    {{{"uri", uri},
+                      {"expression", kEvaluations[in.u8() % std::size(kEvaluations)]}}}}});
+        } else if (kind >= 64) {
+          session.request("workspace/executeCommand",
+                          json{{"command", kind >= 96 ? "yagi.state" : "yagi.stop"},
+                               {"arguments", {{{"uri", uri}}}}});
+        } else if (kind >= 32) {
+          session.request("workspace/executeCommand",
+                          json{{"command", "yagi.run"},
+                               {"arguments",
+                                {{{"uri", uri},
+                                  {"backend", "console"},
+                                  {"choice", "first"},
+                                  {"maxSteps", 50}}}}},
+                          true);
+        } else {
+          session.request("yagi/unknown", json::object());
+        }
         break;
       case 14:
         session.notify("textDocument/didSave", json{{"textDocument", document()}});
@@ -296,6 +374,7 @@ void scripted(ByteReader& in) {
         break;
     }
   }
+  session.check_sent();
   session.check_answers();
 }
 
