@@ -22,6 +22,42 @@ TSPoint point_after(TSPoint start, std::string_view inserted) {
   return TSPoint{start.row + rows, static_cast<uint32_t>(inserted.size() - last_newline - 1)};
 }
 
+/// The two trees have the same nodes (type, byte range, missing or not) in the same places.
+bool same_shape(TSNode a, TSNode b) {
+  TSTreeCursor left = ts_tree_cursor_new(a);
+  TSTreeCursor right = ts_tree_cursor_new(b);
+  bool same = true;
+  while (same) {
+    const TSNode x = ts_tree_cursor_current_node(&left);
+    const TSNode y = ts_tree_cursor_current_node(&right);
+    same = ts_node_symbol(x) == ts_node_symbol(y) &&
+           ts_node_start_byte(x) == ts_node_start_byte(y) &&
+           ts_node_end_byte(x) == ts_node_end_byte(y) &&
+           ts_node_is_missing(x) == ts_node_is_missing(y) &&
+           ts_node_child_count(x) == ts_node_child_count(y) &&
+           ts_tree_cursor_current_field_id(&left) == ts_tree_cursor_current_field_id(&right);
+    if (!same) break;
+    if (ts_tree_cursor_goto_first_child(&left)) {
+      ts_tree_cursor_goto_first_child(&right);
+      continue;
+    }
+    bool more = false;
+    while (true) {
+      if (ts_tree_cursor_goto_next_sibling(&left)) {
+        ts_tree_cursor_goto_next_sibling(&right);
+        more = true;
+        break;
+      }
+      if (!ts_tree_cursor_goto_parent(&left)) break;
+      ts_tree_cursor_goto_parent(&right);
+    }
+    if (!more) break;
+  }
+  ts_tree_cursor_delete(&left);
+  ts_tree_cursor_delete(&right);
+  return same;
+}
+
 }  // namespace
 
 Document::Document(std::string uri, std::string path, int version, std::string text)
@@ -50,20 +86,19 @@ std::optional<ByteEdit> Document::apply_change(const std::optional<TextRange>& r
   edit.start_point = point_of(lines_, old_text, begin);
   edit.old_end_point = point_of(lines_, old_text, end);
   edit.new_end_point = point_after(edit.start_point, text);
-  // Tree-sitter's error recovery can come out differently when it reuses subtrees of an
-  // erroneous tree (found by the `edits` fuzz target, docs/reliability.md): then the
-  // diagnostics of an edited buffer would differ from those of the same text opened afresh.
-  // So only clean-to-clean edits are incremental; around syntax errors the text is parsed
-  // from scratch (YAGI files are small: a full parse takes well under a millisecond).
-  const bool had_errors = tree_.has_errors();
   ts_tree_edit(tree_.raw(), &edit);
-  if (had_errors) {
-    tree_ = syntax::SyntaxTree::parse(std::move(new_text));
-  } else {
-    syntax::SyntaxTree reparsed = syntax::SyntaxTree::reparse(tree_, new_text);
-    tree_ = reparsed.has_errors() ? syntax::SyntaxTree::parse(std::move(new_text))
-                                  : std::move(reparsed);
+  syntax::SyntaxTree reparsed = syntax::SyntaxTree::reparse(tree_, new_text);
+  // Tree-sitter's error recovery can come out differently when it reuses subtrees of an
+  // erroneous tree (found by the `edits` fuzz target, docs/reliability.md): the diagnostics of
+  // an edited buffer would then differ from those of the same text opened afresh. So a tree
+  // with syntax errors is checked against a full parse, and replaced by it when they differ
+  // (when they agree the incremental tree is kept: its reused subtrees key the syntax
+  // diagnostics cache).
+  if (reparsed.has_errors()) {
+    syntax::SyntaxTree full = syntax::SyntaxTree::parse(new_text);
+    if (!same_shape(reparsed.root(), full.root())) reparsed = std::move(full);
   }
+  tree_ = std::move(reparsed);
   lines_ = LineIndex(tree_.text());
   return ByteEdit{edit.start_byte, edit.old_end_byte, edit.new_end_byte};
 }

@@ -1,9 +1,9 @@
 #pragma once
 
 // One open text document: its text, version and concrete syntax tree. Incremental changes
-// edit the text and the tree (ts_tree_edit + SyntaxTree::reparse with the old tree) when the
-// tree has no syntax errors before and after; otherwise the new text is parsed from scratch,
-// so the tree always equals a full parse of the text.
+// edit the text and the tree (ts_tree_edit + SyntaxTree::reparse with the old tree); a tree
+// with syntax errors is checked against a full parse and replaced by it when they differ, so
+// the tree always equals a full parse of the text.
 
 #include <optional>
 #include <string>
