@@ -60,7 +60,7 @@ std::string core_code_name(const std::string& code) {
 LspDiagnostic finish(ByteRange bytes, bool syntax, json item) {
   json rest = item;
   rest.erase("range");
-  std::string body = rest.dump();
+  std::string body = rest.dump(-1, ' ', false, json::error_handler_t::replace);
   body = body.substr(1, body.size() - 2);  // without the braces
   return {bytes, syntax, std::move(item), std::move(body)};
 }
@@ -124,8 +124,8 @@ std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const Do
 std::string publish_params(const std::string& uri, int version,
                            const std::vector<LspDiagnostic>& diagnostics, const LineIndex& lines,
                            std::string_view text, Encoding encoding) {
-  std::string out = R"({"uri":)" + json(uri).dump() + R"(,"version":)" + std::to_string(version) +
-                    R"(,"diagnostics":[)";
+  std::string out = R"({"uri":)" + json(uri).dump(-1, ' ', false, json::error_handler_t::replace) +
+                    R"(,"version":)" + std::to_string(version) + R"(,"diagnostics":[)";
   for (size_t i = 0; i < diagnostics.size(); ++i) {
     if (i > 0) out += ',';
     out += R"({"range":)";

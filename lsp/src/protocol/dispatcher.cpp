@@ -11,7 +11,11 @@ namespace detail {
 struct Channel {
   explicit Channel(Dispatcher::Sender s) : sender(std::move(s)) {}
 
-  void send(const json& message) { send_text(message.dump()); }
+  // Bytes that are not UTF-8 (a file in Latin-1, a hostile string) become U+FFFD rather than
+  // an exception that would lose the message.
+  void send(const json& message) {
+    send_text(message.dump(-1, ' ', false, json::error_handler_t::replace));
+  }
   void send_text(const std::string& text) {
     const std::lock_guard<std::mutex> lock(send_mutex);
     sender(text);
