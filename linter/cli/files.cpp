@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "../src/glob.hpp"
+#include "yagi/lint/glob.hpp"
 
 namespace fs = std::filesystem;
 

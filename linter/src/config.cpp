@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "glob.hpp"
+#include "yagi/lint/glob.hpp"
 #include "yagi/diagnostics/codes.hpp"
 #include "yagi/lint/registry.hpp"
 

@@ -1,4 +1,4 @@
-#include "glob.hpp"
+#include "yagi/lint/glob.hpp"
 
 #include <vector>
 
@@ -44,7 +44,11 @@ bool match(std::string_view p, std::string_view s, size_t pi, size_t si,
   if (pi == p.size()) {
     result = si == s.size();
   } else if (p[pi] == '*') {
-    const bool double_star = pi + 1 < p.size() && p[pi + 1] == '*';
+    // `**` is a whole segment (at the start or after `/`, and before `/` or the end), as in
+    // .gitignore; anywhere else consecutive stars are one `*`.
+    const bool double_star = pi + 1 < p.size() && p[pi + 1] == '*' &&
+                             (pi == 0 || p[pi - 1] == '/') &&
+                             (pi + 2 == p.size() || p[pi + 2] == '/');
     if (double_star) {
       size_t next = pi + 2;
       // `**/` also matches zero directories.
@@ -54,8 +58,10 @@ bool match(std::string_view p, std::string_view s, size_t pi, size_t si,
         for (size_t k = si; k <= s.size() && !result; ++k) result = match(p, s, next, k, memo);
       }
     } else {
+      size_t next = pi + 1;
+      while (next < p.size() && p[next] == '*') ++next;
       for (size_t k = si; k <= s.size() && !result; ++k) {
-        result = match(p, s, pi + 1, k, memo);
+        result = match(p, s, next, k, memo);
         if (k < s.size() && s[k] == '/') break;
       }
     }
@@ -70,6 +76,8 @@ bool match(std::string_view p, std::string_view s, size_t pi, size_t si,
       } else {
         result = ok && s[si] != '/' && match(p, s, pi + length, si + 1, memo);
       }
+    } else if (p[pi] == '\\' && pi + 1 < p.size()) {
+      result = p[pi + 1] == s[si] && match(p, s, pi + 2, si + 1, memo);  // an escaped character
     } else {
       result = p[pi] == s[si] && match(p, s, pi + 1, si + 1, memo);
     }

@@ -13,11 +13,12 @@
 #include <string_view>
 #include <vector>
 
+#include "yagi/lint/glob.hpp"
+
 namespace yagi::lsp {
 
-/// `text` matches the glob `pattern`; `*`, `?` and classes never match `/`, a `**` segment
-/// matches any number of segments.
-bool glob_match(std::string_view pattern, std::string_view text);
+/// The patterns are the linter's globs (`yagi/lint/glob.hpp`).
+using lint::glob_match;
 
 /// The rules of one `.gitignore` file.
 class IgnoreRules {

@@ -115,7 +115,7 @@ TEST_CASE("max-expansion reaches the rule") {
 
 }  // namespace yagi::lint::test
 
-#include "glob.hpp"
+#include "yagi/lint/glob.hpp"
 
 namespace yagi::lint::test {
 
@@ -130,8 +130,11 @@ TEST_CASE("glob patterns") {
   CHECK_FALSE(glob_match("a?c.y", "a/c.y"));
   CHECK(glob_match("[a-c]x.y", "bx.y"));
   CHECK_FALSE(glob_match("[!a-c]x.y", "bx.y"));
-  CHECK(glob_match("[x", "[x"));  // an unclosed class is literal
-  CHECK(glob_match("***", "a/b"));
+  CHECK(glob_match("[x", "[x"));   // an unclosed class is literal
+  CHECK(glob_match("***", "ab"));  // not a whole segment: one `*`, as in .gitignore
+  CHECK_FALSE(glob_match("***", "a/b"));
+  CHECK(glob_match("a\\*", "a*"));  // an escaped star is literal
+  CHECK_FALSE(glob_match("a\\*", "ab"));
   CHECK_FALSE(glob_match("", "a"));
 }
 
