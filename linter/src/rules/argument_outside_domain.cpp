@@ -6,6 +6,7 @@
 
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "rules.hpp"
 
@@ -62,16 +63,30 @@ class Flow : public Visitor {
   }
 
   /// Every use a value passed as parameter `key` reaches (memoised; cycles contribute once).
+  /// Each use site is listed once, with the first chain that reaches it: without that, a call
+  /// graph shaped like a ladder of diamonds (p0 calls p1 twice, p1 calls p2 twice, …) has
+  /// 2^depth chains, and twenty levels cost gigabytes.
   const std::vector<Use>& uses(const Key& key) {
     if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
     memo_[key];  // cycle guard
-    std::vector<Use> found = direct_[key];
+    std::vector<Use> found;
+    std::set<std::tuple<const ast::RelationDecl*, size_t, bool, uint32_t, uint32_t, uint32_t>>
+        sites;
+    const auto add = [&](Use use) {
+      if (sites
+              .emplace(use.relation, use.column, use.assigned, use.at.file, use.at.bytes.begin,
+                       use.at.bytes.end)
+              .second) {
+        found.push_back(std::move(use));
+      }
+    };
+    for (const Use& use : direct_[key]) add(use);
     for (const auto& [call, index] : forwards_[key]) {
       if (!callable(call->name.text)) continue;
       for (Use use : uses({call->name.text, index})) {
         use.chain = " → passed on to " + call->name.text + "() at " + cx_.where(call->name.range) +
                     use.chain;
-        found.push_back(std::move(use));
+        add(std::move(use));
       }
     }
     std::vector<Use>& entry = memo_[key];
