@@ -1,5 +1,6 @@
 #include "diagnostics.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 
@@ -111,6 +112,37 @@ std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const Do
         {d.range.bytes, true, base_item(d, core_code_name(d.code), source, links, encoding)});
   }
   return out;
+}
+
+void limit_diagnostics(std::vector<LspDiagnostic>& diagnostics, size_t max) {
+  if (diagnostics.size() <= max) return;
+  std::vector<size_t> order(diagnostics.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto severity = [&](size_t i) { return diagnostics[i].item.value("severity", 1); };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return severity(a) < severity(b); });
+  std::vector<bool> kept(diagnostics.size(), false);
+  for (size_t i = 0; i < max; ++i) kept[order[i]] = true;
+  std::vector<LspDiagnostic> out;
+  out.reserve(max + 1);
+  std::optional<size_t> first_left_out;
+  for (size_t i = 0; i < diagnostics.size(); ++i) {
+    if (kept[i]) {
+      out.push_back(std::move(diagnostics[i]));
+    } else if (!first_left_out) {
+      first_left_out = i;
+    }
+  }
+  const size_t left_out = diagnostics.size() - max;
+  LspDiagnostic summary{diagnostics[*first_left_out].bytes, true, json::object()};
+  summary.item = {
+      {"range", diagnostics[*first_left_out].item["range"]},
+      {"severity", 3},
+      {"source", "yagi"},
+      {"message", std::to_string(left_out) + " more diagnostic" + (left_out == 1 ? "" : "s") +
+                      " not shown (at most " + std::to_string(max) + " per document)"}};
+  out.push_back(std::move(summary));
+  diagnostics = std::move(out);
 }
 
 json to_json(std::vector<LspDiagnostic>&& diagnostics) {

@@ -36,6 +36,17 @@ std::vector<LspDiagnostic> lsp_diagnostics(const Analysis& analysis, const DocsL
 /// The syntax diagnostics of `document`'s current tree alone (cheap: no loading or analysis).
 std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const DocsLinks& links,
                                               Encoding encoding);
+/// At most this many diagnostics are published per document (the command line's
+/// `--max-per-file` is 200): a file with ten thousand syntax errors would otherwise cost the
+/// client and the server tens of megabytes for a list nobody reads.
+inline constexpr size_t kMaxPublishedDiagnostics = 1000;
+
+/// Keeps at most `max` of `diagnostics` — errors first, then warnings, information, hints,
+/// each in document order — in document order, followed by one information diagnostic
+/// "N more diagnostics not shown" at the first one left out. The summary is marked `syntax`
+/// so that it is not carried through edits like a semantic finding.
+void limit_diagnostics(std::vector<LspDiagnostic>& diagnostics,
+                       size_t max = kMaxPublishedDiagnostics);
 /// The `diagnostics` array of a publishDiagnostics notification (the items are moved).
 json to_json(std::vector<LspDiagnostic>&& diagnostics);
 /// Shorthand: to_json(lsp_diagnostics(...)).

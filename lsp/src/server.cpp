@@ -349,6 +349,7 @@ void Server::publish_syntax_now(const Document& document) {
   std::stable_sort(shown.begin(), shown.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
     return a.bytes.begin < b.bytes.begin;
   });
+  limit_diagnostics(shown);
   dispatcher_.notify("textDocument/publishDiagnostics",
                      {{"uri", document.uri()},
                       {"version", document.version()},
@@ -393,6 +394,7 @@ void Server::publish(const Document& document) {
   const Analysis& analysis = workspace_.analysis(document);
   report_config_error(analysis);
   std::vector<LspDiagnostic> all = lsp_diagnostics(analysis, links_, encoding_);
+  limit_diagnostics(all);
   std::vector<LspDiagnostic>& semantic = published_[document.uri()];
   semantic.clear();
   for (const LspDiagnostic& d : all) {
