@@ -17,3 +17,17 @@ foreach(transcript ${YAGI_LSP_TRANSCRIPTS})
 endforeach()
 add_test(NAME lsp.check_mode COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_mode_test.sh
   $<TARGET_FILE:yagi-lsp> ${PROJECT_SOURCE_DIR})
+
+# Fault test: 1,000 rapid edits with hovers, completions and cancellations, 10,000 syntax
+# errors, a 10 MB document, a client that disconnects mid-request (tests/lsp/storm_test.py).
+# A sanitizer build's shadow memory makes the memory limits meaningless: they are off there
+# (the numbers are still printed).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(YAGI_STORM_MEMORY --memory-limit-mb 0)
+else()
+  set(YAGI_STORM_MEMORY --memory-limit-mb 50 --errors-limit-mb 100)
+endif()
+add_test(NAME lsp.storm
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/storm_test.py
+    $<TARGET_FILE:yagi-lsp> ${PROJECT_SOURCE_DIR} ${YAGI_STORM_MEMORY})
+set_tests_properties(lsp.storm PROPERTIES TIMEOUT 900 LABELS fault)
