@@ -22,6 +22,14 @@ if(YAGI_GRAMMAR_TESTS)
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-parser-current.sh)
 endif()
 
+# Fault tests of `yagi run --db` with a process robot that times out, answers garbage or dies,
+# and runs stopped by SIGTERM, SIGINT (also while waiting for the robot) and SIGKILL: the
+# database is left at the last completed action (tests/cli/faults_test.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.faults COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.py
+  $<TARGET_FILE:yagi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.faults PROPERTIES TIMEOUT 600 LABELS fault)
+
 add_test(NAME cli.check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_test.sh
   $<TARGET_FILE:yagi> ${PROJECT_SOURCE_DIR})
 

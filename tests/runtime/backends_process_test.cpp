@@ -2,6 +2,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -191,6 +192,21 @@ TEST_CASE("backend process: a robot that never answers times out") {
   CHECK(result.error == "process: no reply to signal #1 ('goto M1') within 0.3 s");
   CHECK(took >= 300ms);
   CHECK(took < 3s);
+}
+
+TEST_CASE("backend process: a cancelled run stops waiting for a robot that never answers") {
+  std::atomic<bool> cancel{false};
+  backends::ProcessOptions options = robot("silent_robot.sh", 60s);
+  options.cancel = &cancel;
+  backends::ProcessSystemInterface backend(options);
+  std::thread canceller([&cancel] {
+    std::this_thread::sleep_for(200ms);
+    cancel.store(true);
+  });
+  const SignalResult result = backend.execute(signal("goto M1"));
+  canceller.join();
+  CHECK_FALSE(result.ok);
+  CHECK(result.error == "process: cancelled while waiting for the reply to signal #1 ('goto M1')");
 }
 
 TEST_CASE("backend process: a late reply is dropped, the next reply still matches") {

@@ -8,6 +8,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "interrupt.hpp"
+
 namespace po = boost::program_options;
 
 namespace yagi::cli {
@@ -77,7 +79,7 @@ std::string describe(const ExecutionSettings& settings) {
 ExecutionEnvironment::ExecutionEnvironment(const std::string& command,
                                            ExecutionSettings& settings) {
   runtime::RunOptions& run = settings.options;
-  system_ = runtime::make_system_interface(settings.backend);
+  system_ = runtime::make_system_interface(settings.backend, &interrupted());
   if (!settings.db.empty()) store_ = std::make_unique<runtime::SqliteStore>(settings.db);
   if (!settings.trace.empty()) {
     trace_.open(settings.trace, std::ios::trunc);

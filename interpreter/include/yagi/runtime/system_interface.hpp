@@ -6,6 +6,7 @@
 // sim (scripted), process (JSON lines over a child's stdio) and shared-library plug-ins.
 // docs/system-interface.md documents the contract and each backend.
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -58,8 +59,12 @@ class SystemInterface {
 /// Creates a backend from a `--backend` specification: "console", "sim:FILE.json",
 /// "process:COMMAND", "plugin:PATH.so[:CONFIG]", "ros:MAPPING.json" (the ROS plug-in that
 /// ships with yagi, docs/ros.md). Throws std::runtime_error with a clear
-/// message for an unknown kind or a backend that cannot start.
-std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec);
+/// message for an unknown kind or a backend that cannot start. `cancel` (the run's
+/// RunOptions::cancel) lets a backend that waits for its robot give up as soon as it is set:
+/// the `process:` backend then fails the action with "cancelled" instead of waiting out its
+/// timeout.
+std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
+                                                       const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace yagi::runtime
 

@@ -11,7 +11,8 @@
 
 namespace yagi::runtime {
 
-std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec) {
+std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
+                                                       const std::atomic<bool>* cancel) {
   // The kind ends at the first ':' (or, for process options, at the '[').
   const size_t end = spec.find_first_of(":[");
   const std::string kind = spec.substr(0, end);
@@ -26,7 +27,9 @@ std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec) 
     return std::make_unique<backends::SimSystemInterface>(backends::load_sim_script(argument));
   }
   if (kind == "process") {
-    return std::make_unique<backends::ProcessSystemInterface>(backends::parse_process_spec(rest));
+    backends::ProcessOptions options = backends::parse_process_spec(rest);
+    options.cancel = cancel;
+    return std::make_unique<backends::ProcessSystemInterface>(std::move(options));
   }
   if (kind == "plugin" && rest.starts_with(':') && !argument.empty()) {
     // The path ends at the next ':'; everything after it, colons included, is the config.

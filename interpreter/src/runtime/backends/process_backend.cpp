@@ -1,5 +1,6 @@
 #include "process_backend.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -14,6 +15,8 @@ namespace {
 
 // A line longer than this is garbage, not a message worth buffering forever.
 constexpr size_t kMaxLine = 16 * 1024 * 1024;
+/// How often execute() looks at the cancel flag while it waits for a reply.
+constexpr std::chrono::milliseconds kCancelSlice{100};
 
 std::chrono::milliseconds parse_seconds(const std::string& text, const std::string& what) {
   char* end = nullptr;
@@ -140,7 +143,19 @@ SignalResult ProcessSystemInterface::execute(const SignalRequest& request) {
                      seconds_text(options_.timeout));
   }
   std::string line;
-  while (next_line(line, deadline)) {
+  while (true) {
+    // With a cancel flag, wait in slices of 100 ms and look at it between them (it is set by
+    // a signal handler or another thread; neither is sure to interrupt poll()).
+    const auto slice = options_.cancel == nullptr
+                           ? deadline
+                           : std::min(deadline, ChildProcess::Clock::now() + kCancelSlice);
+    if (!next_line(line, slice)) {
+      if (output_closed_ || ChildProcess::Clock::now() >= deadline) break;
+      if (options_.cancel->load()) {
+        return failure("process: cancelled while waiting for the reply to " + what);
+      }
+      continue;
+    }
     RobotMessage message = decode_message(line);
     switch (message.kind) {
       case RobotMessage::Kind::kEvent:

@@ -4,6 +4,7 @@
 // and stdout (process_protocol.hpp). No reader thread: execute() reads until its reply
 // arrives (queueing events that come first), poll_events() drains what is already there.
 
+#include <atomic>
 #include <chrono>
 #include <iosfwd>
 #include <string>
@@ -16,9 +17,10 @@ namespace yagi::runtime::backends {
 
 struct ProcessOptions {
   std::string command;
-  std::chrono::milliseconds timeout{30000};  // per signal, until its reply
-  std::chrono::milliseconds grace{2000};     // on shutdown, between closing stdin and SIGTERM
-  std::ostream* warnings = nullptr;          // bad lines outside execute(); nullptr: std::cerr
+  std::chrono::milliseconds timeout{30000};   // per signal, until its reply
+  std::chrono::milliseconds grace{2000};      // on shutdown, between closing stdin and SIGTERM
+  std::ostream* warnings = nullptr;           // bad lines outside execute(); nullptr: std::cerr
+  const std::atomic<bool>* cancel = nullptr;  // set: execute() stops waiting for the reply
 };
 
 /// Options from the text after `process`: `[timeout=S,grace=S]:COMMAND` or `:COMMAND`.
