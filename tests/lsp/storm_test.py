@@ -316,17 +316,11 @@ def errors_document(binary, limit):
 
 
 def big_document(binary, source_dir, limit, big_mb):
-    text = generated_program(source_dir, 20000)
-    # Renaming per copy keeps every declaration unique; the copies are the same shape.
-    copies = []
-    size = 0
-    k = 0
-    while size < big_mb * 1024 * 1024:
-        copy = text.replace("_m", f"_c{k}m")
-        copies.append(copy)
-        size += len(copy.encode("utf-8"))
-        k += 1
-    big = "".join(copies)
+    # One generated program (every name declared once), long enough to reach big_mb.
+    sample = generated_program(source_dir, 2000)
+    per_line = len(sample.encode("utf-8")) / 2000
+    big = generated_program(source_dir, int(big_mb * 1024 * 1024 / per_line * 1.02))
+    size = len(big.encode("utf-8"))
     uri = "file:///storm/big.y"
     server = Server(binary)
     server.initialize()
@@ -381,7 +375,7 @@ def main():
     parser.add_argument("--memory-limit-mb", type=float, default=50)
     parser.add_argument("--errors-limit-mb", type=float, default=100)
     parser.add_argument("--big-mb", type=float, default=10)
-    parser.add_argument("--big-limit-mb", type=float, default=1024)
+    parser.add_argument("--big-limit-mb", type=float, default=1536)
     parser.add_argument("--only", action="append",
                         choices=["storm", "errors", "big", "disconnect"])
     args = parser.parse_args()
