@@ -30,6 +30,13 @@ add_test(NAME cli.faults COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DI
   $<TARGET_FILE:yagi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.faults PROPERTIES TIMEOUT 600 LABELS fault)
 
+# Hostile strings (quotes, SQL, shell metacharacters, NUL, invalid UTF-8) through `yagi run`:
+# stored, printed and compared exactly, never executed (tests/cli/hostile_strings_test.py).
+add_test(NAME cli.hostile_strings
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_strings_test.py
+    $<TARGET_FILE:yagi>)
+set_tests_properties(cli.hostile_strings PROPERTIES LABELS fault)
+
 add_test(NAME cli.check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_test.sh
   $<TARGET_FILE:yagi> ${PROJECT_SOURCE_DIR})
 

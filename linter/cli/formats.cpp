@@ -156,7 +156,7 @@ void write_json(std::ostream& out, const std::vector<Record>& records) {
                    {"fix", fix_json(r)}};
     array.push_back(std::move(object));
   }
-  out << array.dump(2) << "\n";
+  out << array.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
 }
 
 void write_sarif(std::ostream& out, const std::vector<Record>& records) {
@@ -227,7 +227,7 @@ void write_sarif(std::ostream& out, const std::vector<Record>& records) {
                      {"columnKind", "utf16CodeUnits"},
                      {"originalUriBaseIds", {{"%SRCROOT%", {{"uri", "file://" + uri_of(root)}}}}},
                      {"results", std::move(results)}}})}};
-  out << sarif.dump(2) << "\n";
+  out << sarif.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
 }
 
 void write_github(std::ostream& out, const std::vector<Record>& records) {

@@ -66,7 +66,7 @@ int run_check(const std::string& path, std::ostream& out, std::ostream& err) {
                        {"prepareRename", prepare_rename(analysis, at, kEncoding)}});
   }
   report["symbols"] = symbols;
-  out << report.dump(2) << "\n";
+  out << report.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
   return 0;
 }
 

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   }
   std::mutex output;  // the workspace scan thread notifies too
   yagi::lsp::protocol::Dispatcher dispatcher([&output](const nlohmann::json& message) {
-    const std::string framed = yagi::lsp::protocol::frame(message.dump());
+    const std::string framed = yagi::lsp::protocol::frame(
+        message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     const std::lock_guard<std::mutex> lock(output);
     std::fwrite(framed.data(), 1, framed.size(), stdout);
     std::fflush(stdout);

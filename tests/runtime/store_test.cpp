@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -75,6 +76,51 @@ TEST_CASE("store: hostile relation names and values round trip verbatim") {
   for (RelationIndex i = 0; i < schema.size(); ++i) {
     CHECK(store.read(i) == state.relation(i));
   }
+}
+
+TEST_CASE("store: NUL bytes, bytes that are not UTF-8 and SQL in names survive a file") {
+  using namespace std::string_literals;
+  const test::ScratchDir dir;
+  const std::string path = dir.file("hostile.db");
+  const std::vector<RelationSchema> schema = {{"x\"; DROP TABLE yagi_relations; --", 2, false},
+                                              {"yagi_relations", 1, true},
+                                              {"sqlite_master", 1, false}};
+  const std::vector<std::string> values = {
+      "a\0b"s, "\0"s, "\xff\xfe"s, "\xc3"s, "\xc0\xaf"s, "'\0'); DROP TABLE x; --"s, "é"s};
+  State state(schema.size());
+  TupleSet pairs;
+  TupleSet single;
+  for (size_t i = 0; i < values.size(); ++i) {
+    pairs.insert({values[i], values[(i + 1) % values.size()]});
+    single.insert({values[i]});
+  }
+  state.set(0, pairs);
+  state.set(1, single);
+  state.set(2, single);
+  {
+    SqliteStore store(path);
+    store.declare(schema);
+    store.commit(state, all(schema));
+  }
+  SqliteStore reopened(path);
+  for (RelationIndex i = 0; i < schema.size(); ++i) CHECK(reopened.read(i) == state.relation(i));
+  // What a reader sees: the names exactly, and the values' bytes (NUL included) exactly.
+  CHECK(query_column(path, "SELECT name FROM yagi_relations ORDER BY position") ==
+        std::vector<std::string>{"x\"; DROP TABLE yagi_relations; --", "yagi_relations",
+                                 "sqlite_master"});
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  sqlite3_stmt* stmt = nullptr;
+  REQUIRE(sqlite3_prepare_v2(db, "SELECT c1 FROM \"rel_1_yagi_relations\"", -1, &stmt, nullptr) ==
+          SQLITE_OK);
+  std::set<std::string> stored;
+  while (sqlite3_step(stmt) == SQLITE_ROW) {
+    stored.emplace(static_cast<const char*>(sqlite3_column_blob(stmt, 0)),
+                   static_cast<size_t>(sqlite3_column_bytes(stmt, 0)));
+  }
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+  CHECK(stored == std::set<std::string>(values.begin(), values.end()));
 }
 
 TEST_CASE("store: relation names that differ only in case are separate tables") {

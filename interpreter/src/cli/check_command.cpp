@@ -74,7 +74,8 @@ int run_check(const std::vector<std::string>& args) {
       std::cerr << "yagi check: " << suppressed << " more diagnostics not shown (--max-per-file)\n";
     }
   }
-  if (format == "json") std::cout << json.dump(2) << "\n";
+  if (format == "json")
+    std::cout << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   if (io_error) return kUsageOrIo;
   return errors ? kFindings : kOk;
 }

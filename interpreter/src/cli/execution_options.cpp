@@ -85,7 +85,9 @@ ExecutionEnvironment::ExecutionEnvironment(const std::string& command,
     trace_.open(settings.trace, std::ios::trunc);
     if (!trace_) throw std::runtime_error("cannot write trace file " + settings.trace);
     run.trace = [this](const runtime::TraceEntry& entry) {
-      trace_ << trace_json(entry).dump() << "\n" << std::flush;
+      trace_ << trace_json(entry).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+             << "\n"
+             << std::flush;
     };
   }
   if (isatty(STDERR_FILENO) != 0) run.progress = print_progress;
