@@ -2,13 +2,13 @@
 
 #include <cstdio>
 #include <iostream>
-#include <mutex>
 #include <string>
 
 #include "check_mode.hpp"
 #include "protocol/dispatcher.hpp"
 #include "protocol/framing.hpp"
 #include "protocol/message_loop.hpp"
+#include "protocol/stdio.hpp"
 #include "server.hpp"
 
 int main(int argc, char** argv) {
@@ -20,14 +20,15 @@ int main(int argc, char** argv) {
     std::cerr << usage;
     return 2;
   }
-  std::mutex output;  // the workspace scan thread notifies too
-  yagi::lsp::protocol::Dispatcher dispatcher([&output](const nlohmann::json& message) {
-    const std::string framed = yagi::lsp::protocol::frame(
-        message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
-    const std::lock_guard<std::mutex> lock(output);
-    std::fwrite(framed.data(), 1, framed.size(), stdout);
-    std::fflush(stdout);
+  // Runs started from the editor must not touch the protocol's stdin and stdout.
+  const yagi::lsp::protocol::StdioChannel channel = yagi::lsp::protocol::isolate_stdio();
+  yagi::lsp::protocol::Dispatcher dispatcher([&channel](const nlohmann::json& message) {
+    // Text from files that are not UTF-8 (an include on disk) becomes U+FFFD: JSON cannot
+    // carry it, and dump() would throw.
+    yagi::lsp::protocol::write_all(channel.output,
+                                   yagi::lsp::protocol::frame(message.dump(
+                                       -1, ' ', false, nlohmann::json::error_handler_t::replace)));
   });
   yagi::lsp::Server server(dispatcher);
-  return yagi::lsp::protocol::run_message_loop(0, dispatcher);
+  return yagi::lsp::protocol::run_message_loop(channel.input, dispatcher);
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "code_actions.hpp"
+#include "code_lens.hpp"
 #include "completion.hpp"
 #include "cross_file.hpp"
 #include "folding.hpp"
@@ -88,7 +89,12 @@ Server::Server(protocol::Dispatcher& dispatcher)
 
   dispatcher_.on_request("textDocument/hover", [this](const json& p) {
     const Document& doc = document(p);
-    return hover(workspace_.analysis(doc), offset(doc, p), encoding_);
+    const StateLookup state = commands_.state_for(doc);
+    return hover(workspace_.analysis(doc), offset(doc, p), encoding_, &state);
+  });
+  dispatcher_.on_request("textDocument/codeLens", [this](const json& p) {
+    const Document& doc = document(p);
+    return code_lenses(workspace_.analysis(doc), doc.uri(), encoding_);
   });
   dispatcher_.on_request("textDocument/definition", [this](const json& p) {
     const Document& doc = document(p);
@@ -208,6 +214,7 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
     root_path_ = path_of_uri(params["rootUri"].get<std::string>());
   }
   apply_settings(parse_settings(options, Settings{}));
+  commands_.initialize(params, encoding_);
   read_workspace_params(params, workspace_roots_, client_document_changes_);
   return json{{"textDocumentSync", {{"openClose", true}, {"change", 2}, {"save", true}}},
               {"hoverProvider", true},
@@ -226,7 +233,9 @@ json Server::capabilities(const json& params, protocol::PositionEncoding encodin
                {{"codeActionKinds", {std::string(kQuickFixKind), std::string(kFixAllKind)}}}},
               {"inlayHintProvider", true},
               {"renameProvider", {{"prepareProvider", true}}},
-              {"workspaceSymbolProvider", true}};
+              {"workspaceSymbolProvider", true},
+              {"codeLensProvider", {{"resolveProvider", false}}},
+              {"executeCommandProvider", {{"commands", Commands::names()}}}};
 }
 
 Document& Server::document(const json& params) {
@@ -261,6 +270,7 @@ void Server::apply_settings(const SettingsUpdate& update) {
                        {{"type", 2}, {"message", "yagi-lsp: setting ignored: " + problem}});
   }
   settings_ = update.settings;
+  commands_.configure(settings_);
   std::optional<std::string> config = settings_.lint_config_path;
   if (config && !root_path_.empty() && std::filesystem::path(*config).is_relative()) {
     config = (std::filesystem::path(root_path_) / *config).lexically_normal().string();
@@ -298,7 +308,8 @@ void Server::did_open(const json& params) {
 
 void Server::did_change(const json& params) {
   Document& doc = document(params);
-  std::vector<LspDiagnostic>& stale = published_[doc.uri()];
+  std::vector<LspDiagnostic>& shown = published_[doc.uri()];
+  bool touched = false;
   for (const json& change : params.at("contentChanges")) {
     std::optional<TextRange> range;
     if (change.contains("range")) {
@@ -307,19 +318,22 @@ void Server::did_change(const json& params) {
     }
     const std::optional<ByteEdit> edit =
         doc.apply_change(range, change.at("text").get<std::string>(), encoding_);
+    const size_t before = shown.size();
     std::vector<LspDiagnostic> kept;
-    for (LspDiagnostic& d : stale) {
+    for (LspDiagnostic& d : shown) {
       if (!edit) break;  // the whole text was replaced: nothing old still applies
       if (const std::optional<ByteRange> moved = shift_through(d.bytes, *edit)) {
         d.bytes = *moved;
         kept.push_back(std::move(d));
       }
     }
-    stale = std::move(kept);
+    // An edit that replaced everything or touched a shown finding changes what is shown.
+    touched = touched || !edit || kept.size() < before;
+    shown = std::move(kept);
   }
   doc.set_version(text_document(params).value("version", doc.version()));
   workspace_.changed();
-  if (diagnostics_delay_.count() > 0) publish_syntax_now(doc);
+  if (diagnostics_delay_.count() > 0) publish_syntax_now(doc, touched);
   schedule_publish(doc);
   for (Document* other : workspace_.dependents(doc.path())) schedule_publish(*other);
 }
@@ -340,20 +354,43 @@ void Server::schedule_publish(const Document& document) {
   });
 }
 
-void Server::publish_syntax_now(const Document& document) {
-  std::vector<LspDiagnostic> shown = syntax_diagnostics(document, links_, encoding_);
-  for (const LspDiagnostic& stale : published_[document.uri()]) {
-    LspDiagnostic& d = shown.emplace_back(stale);
-    d.item["range"] = to_range(document.lines(), document.text(), d.bytes, encoding_);
+namespace {
+
+bool same_findings(const std::vector<LspDiagnostic>& a, const std::vector<LspDiagnostic>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const LspDiagnostic& x, const LspDiagnostic& y) {
+                      return x.bytes == y.bytes && x.item["code"] == y.item["code"] &&
+                             x.item["message"] == y.item["message"];
+                    });
+}
+
+}  // namespace
+
+void Server::publish_syntax_now(const Document& document, bool touched) {
+  std::vector<LspDiagnostic>& published = published_[document.uri()];
+  std::vector<LspDiagnostic> fresh = syntax_diagnostics(document, links_, encoding_);
+  std::vector<LspDiagnostic> old_syntax;
+  for (const LspDiagnostic& d : published) {
+    if (d.syntax) old_syntax.push_back(d);
   }
-  std::stable_sort(shown.begin(), shown.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
+  // Editors move the markers they show with the text, so when the syntax errors are the
+  // ones already shown (moved by the edit, none of them touched) there is nothing new to say
+  // before the analysis.
+  if (!touched && same_findings(fresh, old_syntax)) return;
+  for (const LspDiagnostic& d : published) {
+    if (d.syntax) continue;
+    LspDiagnostic& moved = fresh.emplace_back(d);
+    moved.item["range"] = to_range(document.lines(), document.text(), d.bytes, encoding_);
+  }
+  std::stable_sort(fresh.begin(), fresh.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
     return a.bytes.begin < b.bytes.begin;
   });
-  limit_diagnostics(shown);
+  limit_diagnostics(fresh);
+  published = fresh;
   dispatcher_.notify("textDocument/publishDiagnostics",
                      {{"uri", document.uri()},
                       {"version", document.version()},
-                      {"diagnostics", to_json(std::move(shown))}});
+                      {"diagnostics", to_json(std::move(fresh))}});
 }
 
 void Server::did_close(const json& params) {
@@ -395,11 +432,7 @@ void Server::publish(const Document& document) {
   report_config_error(analysis);
   std::vector<LspDiagnostic> all = lsp_diagnostics(analysis, links_, encoding_);
   limit_diagnostics(all);
-  std::vector<LspDiagnostic>& semantic = published_[document.uri()];
-  semantic.clear();
-  for (const LspDiagnostic& d : all) {
-    if (!d.syntax) semantic.push_back(d);
-  }
+  published_[document.uri()] = all;
   dispatcher_.notify("textDocument/publishDiagnostics", {{"uri", document.uri()},
                                                          {"version", document.version()},
                                                          {"diagnostics", to_json(std::move(all))}});

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "commands.hpp"
 #include "diagnostics.hpp"
 #include "protocol/dispatcher.hpp"
 #include "semantic_tokens.hpp"
@@ -30,9 +31,10 @@ class Server {
   /// Publishes every diagnostic of `document` (analysing it if needed).
   void publish(const Document& document);
   /// Publishes the syntax diagnostics of `document`'s current tree with the last published
-  /// semantic and lint findings moved through the edits since; the full set follows after
-  /// the debounce delay.
-  void publish_syntax_now(const Document& document);
+  /// semantic and lint findings moved through the edits since, unless the syntax errors are
+  /// the ones already shown (and no shown finding was `touched` by the edits); the full set follows
+  /// after the debounce delay.
+  void publish_syntax_now(const Document& document, bool touched);
   /// Publishes `document` in full after the debounce delay (at once when the delay is 0).
   void schedule_publish(const Document& document);
   /// `initialized`: starts the workspace scan of the roots `initialize` named.
@@ -63,16 +65,17 @@ class Server {
   /// Debounce of semantic and lint diagnostics after an edit (initializationOptions
   /// `diagnosticsDelay`, in ms).
   std::chrono::milliseconds diagnostics_delay_{150};
-  /// The semantic and lint findings last published for each open document (by URI), kept
-  /// in step with its edits.
+  /// The diagnostics last published for each open document (by URI), kept in step with its
+  /// edits.
   std::map<std::string, std::vector<LspDiagnostic>> published_;
   SemanticTokensCache semantic_tokens_;
   Settings settings_;
   std::string root_path_;                // the workspace root, for a relative lint.configPath
   std::set<std::string> config_errors_;  // the ones already shown
-  std::vector<std::string> workspace_roots_;  // from rootUri / workspaceFolders
-  bool client_document_changes_ = false;      // WorkspaceEdit.documentChanges supported
-  WorkspaceIndex index_;                      // last: its scan thread stops first
+  Commands commands_{dispatcher_, workspace_};  // runs, evaluation, the shown state
+  std::vector<std::string> workspace_roots_;    // from rootUri / workspaceFolders
+  bool client_document_changes_ = false;        // WorkspaceEdit.documentChanges supported
+  WorkspaceIndex index_;                        // last: its scan thread stops first
 };
 
 }  // namespace yagi::lsp

@@ -8,8 +8,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <istream>
 #include <map>
 #include <memory>
+#include <optional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -65,6 +68,23 @@ class SystemInterface {
 /// timeout.
 std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
                                                        const std::atomic<bool>* cancel = nullptr);
+
+/// Where the `console` backend reads answers and writes signals and prompts, for embedders
+/// that must keep the process's stdin and stdout (a language server's channel) untouched.
+struct ConsoleStreams {
+  std::istream* input = nullptr;
+  std::ostream* signals = nullptr;
+  std::ostream* prompts = nullptr;
+};
+
+/// Like make_system_interface(spec, cancel), with the `console` backend on `console`'s streams.
+std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
+                                                       const ConsoleStreams& console,
+                                                       const std::atomic<bool>* cancel = nullptr);
+
+/// The sim scenario beside a program, by the samples' convention: `NAME.sim.json` in the
+/// directory of `NAME.y` (`elevator.y` → `elevator.sim.json`). nullopt when there is none.
+std::optional<std::string> scenario_beside(const std::string& program_path);
 
 }  // namespace yagi::runtime
 
