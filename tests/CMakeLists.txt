@@ -77,6 +77,11 @@ add_test(NAME conformance.seeds
 add_test(NAME docs.language_tour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/language_tour_test.sh $<TARGET_FILE:yagi>
     ${PROJECT_SOURCE_DIR})
+# docs/security.md's statements about processes, libraries and the network, checked against
+# the binaries' imports and the sources.
+add_test(NAME docs.security_audit
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/security_audit_test.sh ${PROJECT_SOURCE_DIR}
+    $<TARGET_FILE:yagi> $<TARGET_FILE:yagi-lsp> $<TARGET_FILE:yagi-lint> $<TARGET_FILE:yagi-fmt>)
 add_subdirectory(lsp)
 add_subdirectory(ros)
 
