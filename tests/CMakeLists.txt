@@ -84,6 +84,7 @@ add_test(NAME docs.security_audit
     $<TARGET_FILE:yagi> $<TARGET_FILE:yagi-lsp> $<TARGET_FILE:yagi-lint> $<TARGET_FILE:yagi-fmt>)
 add_subdirectory(lsp)
 add_subdirectory(ros)
+add_subdirectory(fuzz)
 
 # `yagi console`: scripted sessions on piped stdin, and the line editor on a pseudo terminal.
 add_test(NAME cli.console COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/console_test.sh

@@ -58,6 +58,14 @@ std::string core_code_name(const std::string& code) {
   return code;
 }
 
+LspDiagnostic finish(ByteRange bytes, bool syntax, json item) {
+  json rest = item;
+  rest.erase("range");
+  std::string body = rest.dump(-1, ' ', false, json::error_handler_t::replace);
+  body = body.substr(1, body.size() - 2);  // without the braces
+  return {bytes, syntax, std::move(item), std::move(body)};
+}
+
 json base_item(const Diagnostic& d, const std::string& name, const SourceFile& source,
                const DocsLinks& links, Encoding encoding) {
   json item{{"range", to_range(source, d.range.bytes, encoding)},
@@ -95,8 +103,8 @@ std::vector<LspDiagnostic> lsp_diagnostics(const Analysis& analysis, const DocsL
   for (const lint::Finding& f : analysis.lint.findings) {
     const Diagnostic& d = f.diagnostic;
     if (d.range.file != analysis.file) continue;
-    out.push_back(
-        {d.range.bytes, is_syntax_code(d.code), to_lsp_diagnostic(analysis, f, links, encoding)});
+    out.push_back(finish(d.range.bytes, is_syntax_code(d.code),
+                         to_lsp_diagnostic(analysis, f, links, encoding)));
   }
   return out;
 }
@@ -109,9 +117,24 @@ std::vector<LspDiagnostic> syntax_diagnostics(const Document& document, const Do
   std::vector<LspDiagnostic> out;
   for (const Diagnostic& d : found.all()) {
     out.push_back(
-        {d.range.bytes, true, base_item(d, core_code_name(d.code), source, links, encoding)});
+        finish(d.range.bytes, true, base_item(d, core_code_name(d.code), source, links, encoding)));
   }
   return out;
+}
+
+std::string publish_params(const std::string& uri, int version,
+                           const std::vector<LspDiagnostic>& diagnostics, const LineIndex& lines,
+                           std::string_view text, Encoding encoding) {
+  std::string out = R"({"uri":)" + json(uri).dump(-1, ' ', false, json::error_handler_t::replace) +
+                    R"(,"version":)" + std::to_string(version) + R"(,"diagnostics":[)";
+  for (size_t i = 0; i < diagnostics.size(); ++i) {
+    if (i > 0) out += ',';
+    out += R"({"range":)";
+    out += to_range(lines, text, diagnostics[i].bytes, encoding).dump();
+    if (!diagnostics[i].body.empty()) out += ',' + diagnostics[i].body;
+    out += '}';
+  }
+  return out + "]}";
 }
 
 void limit_diagnostics(std::vector<LspDiagnostic>& diagnostics, size_t max) {
@@ -134,14 +157,13 @@ void limit_diagnostics(std::vector<LspDiagnostic>& diagnostics, size_t max) {
     }
   }
   const size_t left_out = diagnostics.size() - max;
-  LspDiagnostic summary{diagnostics[*first_left_out].bytes, true, json::object()};
-  summary.item = {
+  json summary = {
       {"range", diagnostics[*first_left_out].item["range"]},
       {"severity", 3},
       {"source", "yagi"},
       {"message", std::to_string(left_out) + " more diagnostic" + (left_out == 1 ? "" : "s") +
                       " not shown (at most " + std::to_string(max) + " per document)"}};
-  out.push_back(std::move(summary));
+  out.push_back(finish(diagnostics[*first_left_out].bytes, true, std::move(summary)));
   diagnostics = std::move(out);
 }
 

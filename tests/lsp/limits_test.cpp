@@ -15,7 +15,8 @@ LspDiagnostic at(uint32_t offset, int severity) {
                              {{"start", {{"line", offset}, {"character", 0}}},
                               {"end", {{"line", offset}, {"character", 1}}}}},
                             {"severity", severity},
-                            {"message", "d" + std::to_string(offset)}}};
+                            {"message", "d" + std::to_string(offset)}},
+                       ""};
 }
 
 }  // namespace
@@ -42,6 +43,7 @@ TEST_CASE("limit_diagnostics keeps errors first, in document order, and adds a s
   CHECK(summary.item["severity"] == 3);
   CHECK(summary.item["range"]["start"]["line"] == 1);  // the first one left out
   CHECK(summary.syntax);  // not carried through edits as a semantic finding
+  CHECK(summary.body.find("\"message\":\"4 more diagnostics not shown") != std::string::npos);
 }
 
 TEST_CASE("limit_diagnostics: one left out is singular") {
