@@ -22,6 +22,21 @@ if(YAGI_GRAMMAR_TESTS)
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-parser-current.sh)
 endif()
 
+# Fault tests of `yagi run --db` with a process robot that times out, answers garbage or dies,
+# and runs stopped by SIGTERM, SIGINT (also while waiting for the robot) and SIGKILL: the
+# database is left at the last completed action (tests/cli/faults_test.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.faults COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.py
+  $<TARGET_FILE:yagi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.faults PROPERTIES TIMEOUT 600 LABELS fault)
+
+# Hostile strings (quotes, SQL, shell metacharacters, NUL, invalid UTF-8) through `yagi run`:
+# stored, printed and compared exactly, never executed (tests/cli/hostile_strings_test.py).
+add_test(NAME cli.hostile_strings
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_strings_test.py
+    $<TARGET_FILE:yagi>)
+set_tests_properties(cli.hostile_strings PROPERTIES LABELS fault)
+
 add_test(NAME cli.check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_test.sh
   $<TARGET_FILE:yagi> ${PROJECT_SOURCE_DIR})
 
@@ -62,6 +77,11 @@ add_test(NAME conformance.seeds
 add_test(NAME docs.language_tour
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/language_tour_test.sh $<TARGET_FILE:yagi>
     ${PROJECT_SOURCE_DIR})
+# docs/security.md's statements about processes, libraries and the network, checked against
+# the binaries' imports and the sources.
+add_test(NAME docs.security_audit
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/security_audit_test.sh ${PROJECT_SOURCE_DIR}
+    $<TARGET_FILE:yagi> $<TARGET_FILE:yagi-lsp> $<TARGET_FILE:yagi-lint> $<TARGET_FILE:yagi-fmt>)
 add_subdirectory(lsp)
 add_subdirectory(ros)
 add_subdirectory(fuzz)

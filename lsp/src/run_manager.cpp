@@ -205,8 +205,8 @@ void RunManager::work(RunJob job, std::shared_ptr<protocol::PendingRequest> repl
     std::istringstream no_input;
     NullBuffer null_buffer;
     std::ostream discard(&null_buffer);
-    std::unique_ptr<runtime::SystemInterface> system =
-        runtime::make_system_interface(job.backend, {&no_input, &discard, &discard});
+    std::unique_ptr<runtime::SystemInterface> system = runtime::make_system_interface(
+        job.backend, {&no_input, &discard, &discard}, &active->cancel);
 
     OutputBuffer output_buffer(dispatcher_, run_id);
     std::ostream output(&output_buffer);

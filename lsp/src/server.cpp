@@ -375,6 +375,7 @@ void Server::publish_syntax_now(const Document& document, bool touched) {
   std::stable_sort(fresh.begin(), fresh.end(), [](const LspDiagnostic& a, const LspDiagnostic& b) {
     return a.bytes.begin < b.bytes.begin;
   });
+  limit_diagnostics(fresh);
   published = std::move(fresh);
   send_diagnostics(document, published);
 }
@@ -425,6 +426,7 @@ void Server::publish(const Document& document) {
   report_config_error(analysis);
   std::vector<LspDiagnostic>& published = published_[document.uri()];
   published = lsp_diagnostics(analysis, links_, encoding_);
+  limit_diagnostics(published);
   send_diagnostics(document, published);
 }
 

@@ -8,6 +8,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "interrupt.hpp"
+
 namespace po = boost::program_options;
 
 namespace yagi::cli {
@@ -77,13 +79,15 @@ std::string describe(const ExecutionSettings& settings) {
 ExecutionEnvironment::ExecutionEnvironment(const std::string& command,
                                            ExecutionSettings& settings) {
   runtime::RunOptions& run = settings.options;
-  system_ = runtime::make_system_interface(settings.backend);
+  system_ = runtime::make_system_interface(settings.backend, &interrupted());
   if (!settings.db.empty()) store_ = std::make_unique<runtime::SqliteStore>(settings.db);
   if (!settings.trace.empty()) {
     trace_.open(settings.trace, std::ios::trunc);
     if (!trace_) throw std::runtime_error("cannot write trace file " + settings.trace);
     run.trace = [this](const runtime::TraceEntry& entry) {
-      trace_ << trace_json(entry).dump() << "\n" << std::flush;
+      trace_ << trace_json(entry).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+             << "\n"
+             << std::flush;
     };
   }
   if (isatty(STDERR_FILENO) != 0) run.progress = print_progress;

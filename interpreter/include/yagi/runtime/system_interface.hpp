@@ -6,6 +6,7 @@
 // sim (scripted), process (JSON lines over a child's stdio) and shared-library plug-ins.
 // docs/system-interface.md documents the contract and each backend.
 
+#include <atomic>
 #include <cstdint>
 #include <istream>
 #include <map>
@@ -61,8 +62,12 @@ class SystemInterface {
 /// Creates a backend from a `--backend` specification: "console", "sim:FILE.json",
 /// "process:COMMAND", "plugin:PATH.so[:CONFIG]", "ros:MAPPING.json" (the ROS plug-in that
 /// ships with yagi, docs/ros.md). Throws std::runtime_error with a clear
-/// message for an unknown kind or a backend that cannot start.
-std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec);
+/// message for an unknown kind or a backend that cannot start. `cancel` (the run's
+/// RunOptions::cancel) lets a backend that waits for its robot give up as soon as it is set:
+/// the `process:` backend then fails the action with "cancelled" instead of waiting out its
+/// timeout.
+std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
+                                                       const std::atomic<bool>* cancel = nullptr);
 
 /// Where the `console` backend reads answers and writes signals and prompts, for embedders
 /// that must keep the process's stdin and stdout (a language server's channel) untouched.
@@ -72,9 +77,10 @@ struct ConsoleStreams {
   std::ostream* prompts = nullptr;
 };
 
-/// Like make_system_interface(spec), with the `console` backend on `console`'s streams.
+/// Like make_system_interface(spec, cancel), with the `console` backend on `console`'s streams.
 std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
-                                                       const ConsoleStreams& console);
+                                                       const ConsoleStreams& console,
+                                                       const std::atomic<bool>* cancel = nullptr);
 
 /// The sim scenario beside a program, by the samples' convention: `NAME.sim.json` in the
 /// directory of `NAME.y` (`elevator.y` → `elevator.sim.json`). nullopt when there is none.

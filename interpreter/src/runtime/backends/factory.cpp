@@ -12,12 +12,14 @@
 
 namespace yagi::runtime {
 
-std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec) {
-  return make_system_interface(spec, ConsoleStreams{&std::cin, &std::cerr, &std::cerr});
+std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
+                                                       const std::atomic<bool>* cancel) {
+  return make_system_interface(spec, ConsoleStreams{&std::cin, &std::cerr, &std::cerr}, cancel);
 }
 
 std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
-                                                       const ConsoleStreams& console) {
+                                                       const ConsoleStreams& console,
+                                                       const std::atomic<bool>* cancel) {
   // The kind ends at the first ':' (or, for process options, at the '[').
   const size_t end = spec.find_first_of(":[");
   const std::string kind = spec.substr(0, end);
@@ -33,7 +35,9 @@ std::unique_ptr<SystemInterface> make_system_interface(const std::string& spec,
     return std::make_unique<backends::SimSystemInterface>(backends::load_sim_script(argument));
   }
   if (kind == "process") {
-    return std::make_unique<backends::ProcessSystemInterface>(backends::parse_process_spec(rest));
+    backends::ProcessOptions options = backends::parse_process_spec(rest);
+    options.cancel = cancel;
+    return std::make_unique<backends::ProcessSystemInterface>(std::move(options));
   }
   if (kind == "plugin" && rest.starts_with(':') && !argument.empty()) {
     // The path ends at the next ':'; everything after it, colons included, is the config.
