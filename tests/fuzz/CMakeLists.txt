@@ -11,8 +11,10 @@ target_include_directories(yagi_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(yagi_fuzz_targets PUBLIC yagi_lsp_server yagi_runtime yagi_lint yagi_format
   yagi_core PRIVATE yagi_warnings)
 
+# The repository walk and file reading are the formatter tests' (tests/formatter/test_support).
 add_executable(yagi_fuzz_regressions ${PROJECT_SOURCE_DIR}/tests/unit/main.cpp
-  regressions_test.cpp)
+  regressions_test.cpp ${PROJECT_SOURCE_DIR}/tests/formatter/test_support.cpp)
+target_include_directories(yagi_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/tests/formatter)
 target_link_libraries(yagi_fuzz_regressions PRIVATE yagi_fuzz_targets doctest::doctest
   yagi_warnings)
 target_compile_definitions(yagi_fuzz_regressions PRIVATE YAGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -15,18 +14,13 @@
 #include "protocol/framing.hpp"
 #include "protocol/jsonrpc.hpp"
 #include "targets.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
+using yagi::format::test::slurp;
 using Target = void (*)(const uint8_t*, size_t);
 
 namespace {
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 void run(Target target, const std::string& input, const std::string& name) {
   INFO("input: " << name);
@@ -47,26 +41,6 @@ std::vector<fs::path> regressions(const std::string& target) {
   return out;
 }
 
-/// Every YAGI file of the repository (samples, fixtures, grammar tests), as scripts/fuzz.sh
-/// collects the seeds of the source targets.
-std::vector<fs::path> yagi_files() {
-  std::vector<fs::path> out;
-  const fs::path root(YAGI_SOURCE_DIR);
-  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
-       ++it) {
-    const std::string name = it->path().filename().string();
-    if (it->is_directory() &&
-        (name.starts_with(".") || name.starts_with("build") || name == "node_modules")) {
-      it.disable_recursion_pending();
-      continue;
-    }
-    const auto ext = it->path().extension();
-    if (it->is_regular_file() && (ext == ".y" || ext == ".yagi")) out.push_back(it->path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 void run_regressions(Target target, const std::string& name) {
   const std::vector<fs::path> inputs = regressions(name);
   for (const fs::path& input : inputs) run(target, slurp(input), input.filename().string());
@@ -74,7 +48,8 @@ void run_regressions(Target target, const std::string& name) {
 }
 
 void run_yagi_seeds(Target target) {
-  const std::vector<fs::path> files = yagi_files();
+  // Every YAGI file of the repository, as scripts/fuzz.sh collects the source seeds.
+  const std::vector<fs::path> files = yagi::format::test::corpus();
   REQUIRE(files.size() > 20);
   for (const fs::path& file : files) run(target, slurp(file), file.string());
 }
