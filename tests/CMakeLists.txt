@@ -58,6 +58,7 @@ endif()
 add_test(NAME conformance.shared
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run_conformance.sh $<TARGET_FILE:yagi>
     ${PROJECT_SOURCE_DIR}/../shared/conformance)
+add_subdirectory(common)
 add_subdirectory(linter)
 add_subdirectory(formatter)
 

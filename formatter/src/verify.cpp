@@ -1,7 +1,6 @@
 #include "verify.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 #include "yagi/ast/equal.hpp"
 #include "yagi/syntax/lower.hpp"
@@ -10,36 +9,6 @@
 namespace yagi::format {
 
 namespace {
-
-// The formatter drops trailing whitespace of `//` comments, and so of doc comment lines.
-std::string trim_lines(const std::string& doc) {
-  std::string out;
-  std::istringstream lines(doc);
-  std::string line;
-  bool first = true;
-  while (std::getline(lines, line)) {
-    while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r' ||
-                             line.back() == '\f' || line.back() == '\v')) {
-      line.pop_back();
-    }
-    out += first ? "" : "\n";
-    out += line;
-    first = false;
-  }
-  return out;
-}
-
-void normalise_docs(ast::File& file) {
-  for (ast::Item& item : file.items) {
-    std::visit(
-        [](auto& node) {
-          if constexpr (requires { node.doc; }) {
-            node.doc = trim_lines(node.doc);
-          }
-        },
-        item.node);
-  }
-}
 
 std::string where(std::string_view text, const SourceRange& range) {
   const LineIndex lines(text);
@@ -74,7 +43,7 @@ Snapshot take_snapshot(const syntax::SyntaxTree& tree, const CommentTable& comme
   syntax::NodeIdAllocator ids;
   DiagnosticList lowering;
   out.ast = syntax::lower(tree, file, ids, lowering);
-  normalise_docs(out.ast);
+  ast::trim_doc_comment_lines(out.ast);
   // Lowering reports E060 (bad `...` range, the linter's business) and E001 only for nesting
   // beyond its limit.
   for (const Diagnostic& d : lowering.all()) {

@@ -2,7 +2,7 @@
 # preservation over every YAGI file in the repository, and the yagi-fmt command end to end.
 file(GLOB YAGI_FORMAT_TEST_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(yagi_format_tests ${YAGI_FORMAT_TEST_SOURCES})
-target_link_libraries(yagi_format_tests PRIVATE yagi_format yagi_core doctest::doctest
+target_link_libraries(yagi_format_tests PRIVATE yagi_format yagi_core yagi_test_common doctest::doctest
   yagi_warnings)
 # The safety-check and writer tests reach into the library's private headers.
 target_include_directories(yagi_format_tests PRIVATE ${PROJECT_SOURCE_DIR}/formatter/src)

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "comparable_ast.hpp"
 #include "test_support.hpp"
 #include "yagi/ast/equal.hpp"
 #include "yagi/format/unified_diff.hpp"
@@ -23,7 +24,8 @@ std::string describe(const FormatResult& result) {
 }
 
 void check_preserved(const std::string& before, const std::string& after) {
-  const auto mismatch = ast::first_difference(test::lowered(before), test::lowered(after));
+  const auto mismatch = ast::first_difference(test_common::comparable_ast(before),
+                                              test_common::comparable_ast(after));
   CHECK_MESSAGE(!mismatch, (mismatch ? mismatch->what : std::string()));
   CHECK(test::comments_of(before) == test::comments_of(after));
 }

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "yagi/syntax/lower.hpp"
 #include "yagi/syntax/syntax_diagnostics.hpp"
 #include "yagi/syntax/syntax_tree.hpp"
 
@@ -59,31 +58,6 @@ bool parses_cleanly(const std::string& text) {
   DiagnosticList diagnostics;
   syntax::syntax_diagnostics(tree, source, diagnostics);
   return diagnostics.empty();
-}
-
-ast::File lowered(const std::string& text) {
-  const auto tree = syntax::SyntaxTree::parse(text);
-  syntax::NodeIdAllocator ids;
-  DiagnosticList diagnostics;
-  ast::File file = syntax::lower(tree, 0, ids, diagnostics);
-  for (ast::Item& item : file.items) {
-    std::visit(
-        [](auto& node) {
-          if constexpr (requires { node.doc; }) {
-            std::string doc;
-            std::istringstream lines(node.doc);
-            std::string line;
-            bool first = true;
-            while (std::getline(lines, line)) {
-              doc += (first ? "" : "\n") + trim_right(line);
-              first = false;
-            }
-            node.doc = doc;
-          }
-        },
-        item.node);
-  }
-  return file;
 }
 
 std::vector<std::string> comments_of(const std::string& text) {

@@ -1,8 +1,9 @@
 #pragma once
 
 // Helpers shared by the formatter tests: reading files, finding every YAGI file of the
-// repository, and an independent view of what a text means (its AST and its comments), so
-// that the tests do not only trust the formatter's own safety checks.
+// repository, and an independent view of what a text means (its comments here, its AST in
+// tests/common/comparable_ast.hpp), so that the tests do not only trust the formatter's own
+// safety checks.
 
 #include <filesystem>
 #include <string>
@@ -21,9 +22,6 @@ std::vector<std::filesystem::path> corpus();
 
 /// True if the text parses without any syntax diagnostic.
 bool parses_cleanly(const std::string& text);
-
-/// The lowered AST of a text, doc comment lines without trailing whitespace.
-ast::File lowered(const std::string& text);
 
 /// Every comment of a text, `//` comments without trailing whitespace, sorted.
 std::vector<std::string> comments_of(const std::string& text);

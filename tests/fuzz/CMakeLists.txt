@@ -9,7 +9,7 @@ add_library(yagi_fuzz_targets STATIC support.cpp source_target.cpp edits_target.
 target_include_directories(yagi_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${PROJECT_SOURCE_DIR}/interpreter/src/runtime/backends)
 target_link_libraries(yagi_fuzz_targets PUBLIC yagi_lsp_server yagi_runtime yagi_lint yagi_format
-  yagi_core PRIVATE yagi_warnings)
+  yagi_core yagi_test_common PRIVATE yagi_warnings)
 
 # The repository walk and file reading are the formatter tests' (tests/formatter/test_support).
 add_executable(yagi_fuzz_regressions ${PROJECT_SOURCE_DIR}/tests/unit/main.cpp

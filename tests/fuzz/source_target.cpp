@@ -11,6 +11,7 @@
 
 #include <string>
 
+#include "comparable_ast.hpp"
 #include "support.hpp"
 #include "targets.hpp"
 #include "yagi/ast/equal.hpp"
@@ -19,7 +20,6 @@
 #include "yagi/lint/fixes.hpp"
 #include "yagi/lint/lint.hpp"
 #include "yagi/sema/model.hpp"
-#include "yagi/syntax/lower.hpp"
 #include "yagi/syntax/syntax_diagnostics.hpp"
 #include "yagi/syntax/syntax_tree.hpp"
 
@@ -32,15 +32,6 @@ DiagnosticList syntax_errors_of(const std::string& text) {
   DiagnosticList diagnostics;
   syntax::syntax_diagnostics(tree, source, diagnostics);
   return diagnostics;
-}
-
-ast::File lowered(const std::string& text) {
-  const auto tree = syntax::SyntaxTree::parse(text);
-  syntax::NodeIdAllocator ids;
-  DiagnosticList diagnostics;
-  ast::File file = syntax::lower(tree, 0, ids, diagnostics);
-  normalise_docs(file);
-  return file;
 }
 
 void require_in_bounds(const frontend::Program& program, const Diagnostic& d) {
@@ -86,7 +77,8 @@ void check_formatting(const std::string& text, const syntax::SyntaxTree& tree, u
                             }()) == result.text,
           "the formatter's edits do not turn the input into its output");
   require(syntax_errors_of(result.text).empty(), "the formatted text has syntax errors");
-  const auto difference = ast::first_difference(lowered(text), lowered(result.text));
+  const auto difference = ast::first_difference(test_common::comparable_ast(text),
+                                                test_common::comparable_ast(result.text));
   require(!difference, "formatting changed the program: " + (difference ? difference->what : ""));
   const format::FormatResult again = format::format_text(result.text, options);
   require(again.status == format::Status::kFormatted,

@@ -1,8 +1,5 @@
 #include "support.hpp"
 
-#include <sstream>
-#include <variant>
-
 #include "targets.hpp"
 
 namespace yagi::fuzz {
@@ -43,30 +40,6 @@ std::optional<std::string> MemoryLoader::read(const std::string& path, std::stri
     return std::nullopt;
   }
   return it->second;
-}
-
-void normalise_docs(ast::File& file) {
-  for (ast::Item& item : file.items) {
-    std::visit(
-        [](auto& node) {
-          if constexpr (requires { node.doc; }) {
-            std::string doc;
-            std::istringstream lines(node.doc);
-            std::string line;
-            bool first = true;
-            while (std::getline(lines, line)) {
-              while (!line.empty() &&
-                     (line.back() == ' ' || line.back() == '\t' || line.back() == '\r')) {
-                line.pop_back();
-              }
-              doc += (first ? "" : "\n") + line;
-              first = false;
-            }
-            node.doc = doc;
-          }
-        },
-        item.node);
-  }
 }
 
 std::string excerpt(std::string_view text, size_t limit) {

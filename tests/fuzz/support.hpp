@@ -1,7 +1,7 @@
 #pragma once
 
 // Helpers the fuzz targets share: reading an input as a stream of small numbers, an
-// in-memory source loader (no target touches the file system), and AST normalisation.
+// in-memory source loader (no target touches the file system).
 
 #include <cstdint>
 #include <map>
@@ -48,10 +48,6 @@ class MemoryLoader : public frontend::SourceLoader {
 
 /// The file the targets load a fuzz input as.
 inline constexpr const char* kRootPath = "/fuzz/main.y";
-
-/// Doc comments without trailing whitespace per line (the formatter trims it, and the AST
-/// keeps doc comments verbatim), so that a file and its formatting compare equal.
-void normalise_docs(ast::File& file);
 
 /// A short, printable excerpt of an input for a violation message.
 std::string excerpt(std::string_view text, size_t limit = 120);

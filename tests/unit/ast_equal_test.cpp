@@ -125,3 +125,19 @@ TEST_CASE("ast equal: the node overloads") {
   CHECK_FALSE(ast::equal(*std::get<ast::Statement>(c.items[0].node).set_value,
                          *std::get<ast::Statement>(d.items[0].node).set_value));
 }
+
+TEST_CASE("ast equal: doc comment lines lose trailing blanks, every line is kept") {
+  const auto doc_after_trim = [](const std::string& text) {
+    ast::File file = lower_text(text);
+    ast::trim_doc_comment_lines(file);
+    REQUIRE(file.items.size() == 1);
+    return std::get<ast::RelationDecl>(file.items[0].node).doc;
+  };
+  CHECK(doc_after_trim("// a \t\n//  b\r\nfluent f;") == "a\n b");
+  // An empty last line stays: "//   " and "//" are the same line once trimmed (found by the
+  // `source` fuzz target, tests/fixtures/fuzz-regressions/source/).
+  CHECK(doc_after_trim("// a\n//   \nfluent f;") == "a\n");
+  CHECK(doc_after_trim("// a\n//\nfluent f;") == "a\n");
+  CHECK(doc_after_trim("//\nfluent f;") == "");
+  CHECK(doc_after_trim("fluent f;") == "");
+}

@@ -6,7 +6,10 @@
 
 #include "yagi/ast/equal.hpp"
 
+#include <algorithm>
+#include <string_view>
 #include <utility>
+#include <variant>
 
 namespace yagi::ast {
 
@@ -283,5 +286,41 @@ bool equal(const Formula& a, const Formula& b) { return Comparer().formula(a, b)
 bool equal(const SetExpr& a, const SetExpr& b) { return Comparer().set(a, b); }
 bool equal(const Statement& a, const Statement& b) { return Comparer().statement(a, b); }
 bool equal(const Block& a, const Block& b) { return Comparer().block(a, b); }
+
+namespace {
+
+std::string trimmed_lines(std::string_view doc) {
+  std::string out;
+  size_t start = 0;
+  while (true) {
+    // Split at every '\n' by hand: std::getline would drop an empty last line ("a\n").
+    const size_t end = std::min(doc.find('\n', start), doc.size());
+    std::string_view line = doc.substr(start, end - start);
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r' ||
+                             line.back() == '\f' || line.back() == '\v')) {
+      line.remove_suffix(1);
+    }
+    out += line;
+    if (end == doc.size()) {
+      return out;
+    }
+    out += '\n';
+    start = end + 1;
+  }
+}
+
+}  // namespace
+
+void trim_doc_comment_lines(File& file) {
+  for (Item& item : file.items) {
+    std::visit(
+        [](auto& node) {
+          if constexpr (requires { node.doc; }) {
+            node.doc = trimmed_lines(node.doc);
+          }
+        },
+        item.node);
+  }
+}
 
 }  // namespace yagi::ast

@@ -26,6 +26,11 @@ struct Mismatch {
   std::string what;  // e.g. "statement kind", "formula parentheses", "doc comment"
 };
 
+/// Removes trailing blanks (space, tab, CR, FF, VT) from every line of every doc comment:
+/// the formatter drops trailing whitespace of `//` comments, so a file and its formatting
+/// compare equal only after this. Every line is kept, an empty last line too.
+void trim_doc_comment_lines(File& file);
+
 /// The first difference between `a` and `b`, or nothing when they are structurally equal.
 std::optional<Mismatch> first_difference(const File& a, const File& b);
 
