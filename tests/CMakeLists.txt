@@ -86,6 +86,7 @@ add_test(NAME docs.security_audit
 add_subdirectory(lsp)
 add_subdirectory(ros)
 add_subdirectory(fuzz)
+add_subdirectory(sanitizers)
 
 # `yagi console`: scripted sessions on piped stdin, and the line editor on a pseudo terminal.
 add_test(NAME cli.console COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/console_test.sh

@@ -1,0 +1,8 @@
+# Only in a sanitizer build (the `asan` preset): a program with deliberate bugs shows that a
+# sanitizer report makes a test fail under the preset's options.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  add_executable(yagi_sanitizer_canary canary.cpp)
+  target_link_libraries(yagi_sanitizer_canary PRIVATE yagi_warnings)
+  add_test(NAME sanitizers.canary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/canary_test.sh
+    $<TARGET_FILE:yagi_sanitizer_canary>)
+endif()
