@@ -15,7 +15,9 @@
 #                        reads $tmp/out and $tmp/err into $out and $err, then ok if STATUS
 #                        equals EXPECTED_EXIT, else fail with NAME, both statuses and $err.
 #   harness_run NAME EXPECTED_EXIT ARGS...
-#                        runs `timeout 60 "${harness_cmd[@]}" ARGS...` (in the directory
+#                        runs `timeout 60 "${harness_cmd[@]}" ARGS...` (60 s unless
+#                        YAGI_TEST_TIMEOUT says otherwise: the ThreadSanitizer build is
+#                        5-15 times slower) (in the directory
 #                        $harness_cwd, in a subshell, when that is set and not empty) with
 #                        stdout in $tmp/out and stderr in $tmp/err, then check_status.
 #                        stdin is the caller's: redirect the call to give it one.
@@ -51,9 +53,9 @@ harness_run() {
   local name="$1" expected="$2"
   shift 2
   if [ -n "${harness_cwd:-}" ]; then
-    (cd "$harness_cwd" && timeout 60 "${harness_cmd[@]}" "$@" >"$tmp/out" 2>"$tmp/err")
+    (cd "$harness_cwd" && timeout "${YAGI_TEST_TIMEOUT:-60}" "${harness_cmd[@]}" "$@" >"$tmp/out" 2>"$tmp/err")
   else
-    timeout 60 "${harness_cmd[@]}" "$@" >"$tmp/out" 2>"$tmp/err"
+    timeout "${YAGI_TEST_TIMEOUT:-60}" "${harness_cmd[@]}" "$@" >"$tmp/out" 2>"$tmp/err"
   fi
   check_status "$name" "$expected" $?
 }

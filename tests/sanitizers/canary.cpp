@@ -4,10 +4,12 @@
 #include <climits>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 namespace {
 
 char* volatile leak_sink = nullptr;
+int shared_counter = 0;
 
 }  // namespace
 
@@ -26,6 +28,13 @@ int main(int argc, char** argv) {
     int big = INT_MAX;
     big += number;  // 1: signed overflow
     return big > 0 ? 0 : 1;
+  }
+  if (bug == "race") {
+    std::thread first([] { ++shared_counter; });
+    std::thread second([] { ++shared_counter; });  // unsynchronised: a data race
+    first.join();
+    second.join();
+    return shared_counter == 2 ? 0 : 1;
   }
   if (bug == "leak") {
     leak_sink = new char[64];
