@@ -2,6 +2,7 @@
 //
 // Invariants beyond "does not crash":
 //  - every diagnostic points into the file it names;
+//  - a tree with an ERROR or MISSING node has at least one syntax diagnostic;
 //  - a text without syntax errors is formatted (never refused, unless it nests more than the
 //    formatter's depth limit), its formatting means the same program (equal ASTs, doc
 //    comments compared without trailing whitespace), formatting it again changes nothing, and
@@ -121,6 +122,8 @@ void run_source(const uint8_t* data, size_t size) {
 
   const syntax::SyntaxTree& tree = *program.trees.front();
   const bool clean = syntax_errors_of(text).empty();
+  // (Not the converse: empty blocks and bad escapes are syntax errors in a tree without one.)
+  require(!clean || !tree.has_errors(), "the tree has an error, but no syntax diagnostic says so");
   if (clean) {
     check_formatting(text, tree, seed);
     const lint::FixResult fixed = lint::fix_program(kRootPath, loader, config, true, 3);

@@ -811,7 +811,6 @@ void Collector::on_error(TSNode node) {
     } while (children.size() < kMaxExaminedChildren && ts_tree_cursor_goto_next_sibling(&cursor));
   }
   ts_tree_cursor_delete(&cursor);
-  account_openers_and_closers(node);
   const ByteRange region = range_of(node);
   std::optional<Finding> finding = match_misspelt_keyword(region);
   if (!finding) finding = match_empty_block(children, region);
@@ -819,6 +818,10 @@ void Collector::on_error(TSNode node) {
   if (!finding) finding = match_error_pattern(children, region);
   if (!finding) finding = unexpected(node, children);
   findings_.push_back(std::move(*finding));
+  // Only now: the openers this ERROR swallows explain later stray closers, not one at its own
+  // start (`end proc` `proc p() …` would otherwise pass for a consequence of itself and leave
+  // the error unreported; found by the `source` fuzz target).
+  account_openers_and_closers(node);
 }
 
 // Pairs the openers and `end KEYWORD` closers inside an ERROR. A closer with no opener before
