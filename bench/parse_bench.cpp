@@ -37,6 +37,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using yagi::syntax::sexp;
 using yagi::syntax::SyntaxTree;
 
 constexpr int kOk = 0;
@@ -145,13 +146,6 @@ Summary summarize(std::vector<double> values) {
   const auto rank = static_cast<std::size_t>(std::ceil(0.9 * static_cast<double>(n)));
   s.p90 = values[std::max<std::size_t>(rank, 1) - 1];
   return s;
-}
-
-std::string sexp(TSNode node) {
-  char* raw = ts_node_string(node);
-  std::string out(raw);
-  std::free(raw);
-  return out;
 }
 
 struct SyntaxError {

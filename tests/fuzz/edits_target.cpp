@@ -72,13 +72,6 @@ const char* const kFragments[] = {
     "\xe2\x82",
     ""};
 
-std::string node_string(TSNode node) {
-  char* raw = ts_node_string(node);
-  std::string out(raw);
-  std::free(raw);
-  return out;
-}
-
 struct Edit {
   std::optional<lsp::TextRange> range;
   std::string text;
@@ -158,7 +151,7 @@ void apply(lsp::Workspace& workspace, lsp::Document& doc, const Edit& edit, int 
   } else {
     require(after == edit.text, where + "a whole-text change did not replace the text");
   }
-  if (node_string(doc.tree().root()) != node_string(syntax::SyntaxTree::parse(after).root())) {
+  if (syntax::sexp(doc.tree().root()) != syntax::sexp(syntax::SyntaxTree::parse(after).root())) {
     std::string message = where + "the incremental tree differs from a full parse";
     if (byte_edit) {
       message += " after replacing bytes " + std::to_string(byte_edit->begin) + ".." +
@@ -166,8 +159,8 @@ void apply(lsp::Workspace& workspace, lsp::Document& doc, const Edit& edit, int 
     }
     if (std::getenv("YAGI_FUZZ_VERBOSE") != nullptr) {
       message += "\nbefore: " + excerpt(before, 100000) + "\nafter: " + excerpt(after, 100000) +
-                 "\nincremental: " + node_string(doc.tree().root()) +
-                 "\nfull: " + node_string(syntax::SyntaxTree::parse(after).root());
+                 "\nincremental: " + syntax::sexp(doc.tree().root()) +
+                 "\nfull: " + syntax::sexp(syntax::SyntaxTree::parse(after).root());
     }
     throw Violation(message);
   }

@@ -1,6 +1,5 @@
 #include <doctest/doctest.h>
 
-#include <cstdlib>
 #include <random>
 #include <string>
 
@@ -16,13 +15,6 @@ using yagi::lsp::TextRange;
 using yagi::syntax::SyntaxTree;
 
 namespace {
-
-std::string node_string(TSNode node) {
-  char* raw = ts_node_string(node);
-  std::string out(raw);
-  std::free(raw);
-  return out;
-}
 
 bool continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
@@ -47,7 +39,8 @@ TEST_CASE("document: an incremental change at UTF-16 positions edits text and tr
   CHECK(doc.text() == "fluent f[{\"ä\", \"漢字\"}];\nf = {<\"ä\">};\n");
   doc.apply_change(TextRange{{0, 16}, {0, 18}}, "x", Encoding::kUtf16);
   CHECK(doc.text() == "fluent f[{\"ä\", \"x\"}];\nf = {<\"ä\">};\n");
-  CHECK(node_string(doc.tree().root()) == node_string(SyntaxTree::parse(doc.text()).root()));
+  CHECK(yagi::syntax::sexp(doc.tree().root()) ==
+        yagi::syntax::sexp(SyntaxTree::parse(doc.text()).root()));
   doc.apply_change(std::nullopt, "fluent g[String];\n", Encoding::kUtf16);
   CHECK(doc.text() == "fluent g[String];\n");
 }
@@ -105,8 +98,8 @@ TEST_CASE("document: thousands of random edits keep the incremental tree equal t
     doc.apply_change(range, inserted, Encoding::kUtf16);
     expected = expected.substr(0, begin) + inserted + expected.substr(end);
     REQUIRE(doc.text() == expected);
-    const std::string incremental = node_string(doc.tree().root());
-    const std::string full = node_string(SyntaxTree::parse(expected).root());
+    const std::string incremental = yagi::syntax::sexp(doc.tree().root());
+    const std::string full = yagi::syntax::sexp(SyntaxTree::parse(expected).root());
     if (incremental != full) {
       FAIL_CHECK("step " << step << ": trees differ for\n" << expected);
       break;
@@ -135,5 +128,6 @@ TEST_CASE("document: positions past a line's end or the last line are clamped") 
   CHECK(doc.text() == "abcd");
   doc.apply_change(TextRange{{7, 0}, {7, 0}}, "!", Encoding::kUtf16);
   CHECK(doc.text() == "abcd!");
-  CHECK(node_string(doc.tree().root()) == node_string(SyntaxTree::parse(doc.text()).root()));
+  CHECK(yagi::syntax::sexp(doc.tree().root()) ==
+        yagi::syntax::sexp(SyntaxTree::parse(doc.text()).root()));
 }

@@ -6,7 +6,6 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -109,9 +108,7 @@ TEST_CASE("corpus trees are the same under the tools' tree-sitter runtime") {
       CAPTURE(c.name);
       const bool keep_fields = std::regex_search(c.expected, std::regex(R"([a-z_]+: \()"));
       const auto tree = yagi::syntax::SyntaxTree::parse(c.input);
-      char* raw = ts_node_string(tree.root());
-      const std::string actual = raw;
-      std::free(raw);
+      const std::string actual = yagi::syntax::sexp(tree.root());
       CHECK(normalize(actual, keep_fields) == normalize(c.expected, keep_fields));
     }
   }

@@ -1,7 +1,6 @@
 // `yagi parse FILE...`: the concrete syntax tree, for debugging the grammar and tools.
 
 #include <boost/program_options.hpp>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -49,9 +48,7 @@ int run_parse(const std::vector<std::string>& args) {
     }
     const syntax::SyntaxTree tree = syntax::SyntaxTree::parse(std::move(text));
     if (vm.count("quiet") == 0U) {
-      char* sexp = ts_node_string(tree.root());
-      std::cout << sexp << "\n";
-      std::free(sexp);
+      std::cout << syntax::sexp(tree.root()) << "\n";
     }
     for (TSNode error : syntax::error_nodes(tree.root())) {
       const TSPoint at = ts_node_start_point(error);

@@ -2,10 +2,18 @@
 
 #include <tree_sitter_yagi/yagi.h>
 
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
 namespace yagi::syntax {
+
+std::string sexp(TSNode node) {
+  char* raw = ts_node_string(node);
+  std::string out(raw);
+  std::free(raw);
+  return out;
+}
 
 bool is_error(TSNode node) {
   // The 0.20 runtime has no ts_node_is_error; ERROR is the reserved symbol (TSSymbol)-1.

@@ -54,6 +54,9 @@ class SyntaxTree {
   TreePtr tree_;
 };
 
+/// A node as tree-sitter's S-expression (named nodes, fields, MISSING), e.g. to compare trees.
+std::string sexp(TSNode node);
+
 /// True for an ERROR node (not for a MISSING one).
 bool is_error(TSNode node);
 
