@@ -39,6 +39,18 @@ std::string signature(const std::string& name, const std::vector<ast::Variable>&
   return out + ")";
 }
 
+/// The item for an action or procedure: its signature, and a snippet with a placeholder per
+/// parameter.
+json callable_item(const std::string& keyword, const std::string& name,
+                   const std::vector<ast::Variable>& parameters, const std::string& doc) {
+  return json{{"label", name},
+              {"kind", kFunction},
+              {"detail", keyword + " " + signature(name, parameters)},
+              {"documentation", doc},
+              {"insertText", snippet(name, parameters)},
+              {"insertTextFormat", kSnippetFormat}};
+}
+
 /// The range of the top-level item of the document containing `offset`, if any.
 std::optional<ByteRange> enclosing_item(const Analysis& analysis, uint32_t offset) {
   if (analysis.file >= analysis.program.files.size()) return std::nullopt;
@@ -152,26 +164,12 @@ json completion(const Analysis& analysis, uint32_t offset, Encoding encoding) {
         break;
       case sema::SymbolKind::kAction:
         if (const ast::ActionDecl* a = model.action(s.name)) {
-          offer(1, s.name, [&] {
-            return json{{"label", s.name},
-                        {"kind", kFunction},
-                        {"detail", "action " + signature(s.name, a->parameters)},
-                        {"documentation", a->doc},
-                        {"insertText", snippet(s.name, a->parameters)},
-                        {"insertTextFormat", kSnippetFormat}};
-          });
+          offer(1, s.name, [&] { return callable_item("action", s.name, a->parameters, a->doc); });
         }
         break;
       case sema::SymbolKind::kProcedure:
         if (const ast::ProcDecl* p = model.procedure(s.name)) {
-          offer(1, s.name, [&] {
-            return json{{"label", s.name},
-                        {"kind", kFunction},
-                        {"detail", "proc " + signature(s.name, p->parameters)},
-                        {"documentation", p->doc},
-                        {"insertText", snippet(s.name, p->parameters)},
-                        {"insertTextFormat", kSnippetFormat}};
-          });
+          offer(1, s.name, [&] { return callable_item("proc", s.name, p->parameters, p->doc); });
         }
         break;
       case sema::SymbolKind::kEvent:

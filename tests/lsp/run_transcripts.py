@@ -133,6 +133,16 @@ def run(binary, transcript):
             if message is None or not any(matches(p, message) is None for p in ignored):
                 return message
 
+    def receive():
+        """The next message not ignored, and None; or None and why there is none."""
+        try:
+            message = next_message(10)
+        except queue.Empty:
+            return None, "timed out waiting for a server message"
+        if message is None:
+            return None, "the server closed its output"
+        return message, None
+
     def flush():
         nonlocal pending
         if pending:
@@ -157,24 +167,18 @@ def run(binary, transcript):
             flush()
             wanted = list(step["expect_any_order"])
             while wanted:
-                try:
-                    message = next_message(10)
-                except queue.Empty:
-                    return fail(number, "timed out waiting for a server message")
-                if message is None:
-                    return fail(number, "the server closed its output")
+                message, why = receive()
+                if why:
+                    return fail(number, why)
                 hit = next((p for p in wanted if matches(p, message) is None), None)
                 if hit is None:
                     return fail(number, f"no pattern left matches\n  message: {json.dumps(message, ensure_ascii=False)}")
                 wanted.remove(hit)
         elif "expect" in step:
             flush()
-            try:
-                message = next_message(10)
-            except queue.Empty:
-                return fail(number, "timed out waiting for a server message")
-            if message is None:
-                return fail(number, "the server closed its output")
+            message, why = receive()
+            if why:
+                return fail(number, why)
             problem = matches(step["expect"], message)
             if problem:
                 return fail(number, f"{problem}\n  message: {json.dumps(message, ensure_ascii=False)}")

@@ -97,11 +97,7 @@ class WitnessFinder {
         for (const Bindings& l : left) {
           for (const Bindings& r : right) {
             if (!room(out)) return true;
-            Bindings both = l;
-            for (const auto& binding : r) {
-              if (!bound(both, binding.first)) both.push_back(binding);
-            }
-            out.push_back(std::move(both));
+            out.push_back(merged(l, r));
           }
         }
         return true;
@@ -129,6 +125,14 @@ class WitnessFinder {
       if (binding.first == name) return true;
     }
     return false;
+  }
+
+  /// `first` with the bindings of `second` for variables `first` does not bind.
+  static Bindings merged(Bindings first, const Bindings& second) {
+    for (const auto& binding : second) {
+      if (!bound(first, binding.first)) first.push_back(binding);
+    }
+    return first;
   }
 
   bool room(const std::vector<Bindings>& out) {
@@ -166,11 +170,7 @@ class WitnessFinder {
       }
       for (const Bindings& nested : inner) {
         if (!room(out)) return false;
-        Bindings both = bindings;
-        for (const auto& binding : nested) {
-          if (!bound(both, binding.first)) both.push_back(binding);
-        }
-        out.push_back(std::move(both));
+        out.push_back(merged(bindings, nested));
       }
       return true;
     });
