@@ -27,12 +27,15 @@
 namespace yagi::fuzz {
 namespace {
 
-DiagnosticList syntax_errors_of(const std::string& text) {
-  const auto tree = syntax::SyntaxTree::parse(text);
-  SourceFile source{0, kRootPath, text, LineIndex(text)};
+DiagnosticList syntax_errors_of(const syntax::SyntaxTree& tree) {
+  SourceFile source{0, kRootPath, tree.text(), LineIndex(tree.text())};
   DiagnosticList diagnostics;
   syntax::syntax_diagnostics(tree, source, diagnostics);
   return diagnostics;
+}
+
+DiagnosticList syntax_errors_of(const std::string& text) {
+  return syntax_errors_of(syntax::SyntaxTree::parse(text));
 }
 
 void require_in_bounds(const frontend::Program& program, const Diagnostic& d) {
@@ -121,7 +124,7 @@ void run_source(const uint8_t* data, size_t size) {
   }
 
   const syntax::SyntaxTree& tree = *program.trees.front();
-  const bool clean = syntax_errors_of(text).empty();
+  const bool clean = syntax_errors_of(tree).empty();  // the program's tree: parsed once
   // (Not the converse: empty blocks and bad escapes are syntax errors in a tree without one.)
   require(!clean || !tree.has_errors(), "the tree has an error, but no syntax diagnostic says so");
   if (clean) {
